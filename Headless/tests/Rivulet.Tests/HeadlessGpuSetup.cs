@@ -1,0 +1,28 @@
+using System.Linq;
+using NUnit.Framework;
+using Rivulet.Tests;
+using Rivulet.Vulkan;
+
+/// <summary>
+/// Installs the Vulkan host as the device of the package's engine-free GPU tests: validation layer with
+/// synchronization validation, and the out-of-bounds / loop-trip counters compiled into every kernel.
+/// </summary>
+[SetUpFixture]
+public sealed class HeadlessGpuSetup
+{
+    public static VulkanOptions TestOptions => new() { Validation = true, DebugCounters = true };
+
+    [OneTimeSetUp]
+    public void InstallVulkanHost()
+    {
+        TestGpu.CreateDevice = () => new VulkanGpuDevice(TestOptions);
+        TestGpu.ReadCounters = device =>
+        {
+            var vulkan = (VulkanGpuDevice)device;
+            var counters = vulkan.ReadDebugCounters();
+            vulkan.ResetDebugCounters();
+            return counters;
+        };
+        TestGpu.ValidationMessages = device => ((VulkanGpuDevice)device).ValidationMessages.ToArray();
+    }
+}

@@ -1,0 +1,45 @@
+using System;
+using NUnit.Framework;
+using Rivulet.Core.Gpu;
+
+namespace Rivulet.Tests
+{
+    /// <summary>
+    /// Where engine-free GPU tests get their device. The environment that runs them sets the hooks in a
+    /// SetUpFixture: Unity's Test Runner uses ComputeShader and GraphicsBuffer, the headless suite uses the
+    /// Vulkan host (under the validation layer, with the out-of-bounds and loop-trip counters on).
+    /// </summary>
+    public static class TestGpu
+    {
+        /// <summary>Most loop trips one invocation may make in a test: a quarter of lavapipe's silent 65,535 cap.</summary>
+        public const uint LoopTripCeiling = 65535 / 4;
+
+        public static Func<IGpuDevice> CreateDevice { get; set; }
+
+        /// <summary>Reads and resets the device's diagnostics: (out-of-bounds attempts, max loop trips), or null where the device has none.</summary>
+        public static Func<IGpuDevice, (uint OutOfBounds, uint MaxLoopTrips)?> ReadCounters { get; set; }
+
+        /// <summary>Validation-layer messages so far (empty where there is no validation layer).</summary>
+        public static Func<IGpuDevice, string[]> ValidationMessages { get; set; }
+
+        public static IGpuDevice Create()
+        {
+            if (CreateDevice == null)
+                Assert.Ignore("No GPU device factory was installed for this test environment.");
+            return CreateDevice();
+        }
+
+        /// <summary>Asserts that nothing went out of bounds, no loop came near lavapipe's cap, and validation stayed silent.</summary>
+        public static void AssertHealthy(IGpuDevice device)
+        {
+            var counters = ReadCounters?.Invoke(device);
+            if (counters.HasValue)
+            {
+                Assert.That(counters.Value.OutOfBounds, Is.EqualTo(0u), "out-of-bounds buffer index attempts in kernels");
+                Assert.That(counters.Value.MaxLoopTrips, Is.LessThan(LoopTripCeiling), "loop trips of one invocation");
+            }
+            string[] messages = ValidationMessages?.Invoke(device) ?? Array.Empty<string>();
+            Assert.That(messages, Is.Empty, "Vulkan validation messages");
+        }
+    }
+}
