@@ -98,6 +98,11 @@ namespace Rivulet.UnityCheck
             }
         }
 
+        /// <summary>Several surfaces of one assembly as one (for test fixtures that add members to the package's surface).</summary>
+        public static ApiSurface Merge(IReadOnlyList<ApiSurface> parts) =>
+            new(parts[0].Assembly, parts[0].Family, parts.SelectMany(p => p.References).Distinct().ToArray(),
+                parts.SelectMany(p => p.Lines).GroupBy(l => (l.Text, l.Version)).Select(g => g.First()).ToArray());
+
         public static IReadOnlyList<ApiSurface> LoadAll(string directory) =>
             Directory.EnumerateFiles(directory, "*.api").OrderBy(p => p, StringComparer.Ordinal).Select(Load).ToArray();
     }

@@ -40,13 +40,19 @@ namespace Rivulet.UnityCheck
             return path;
         }
 
-        /// <summary>../shared/unity-api beside the project (or RIVULET_UNITY_API).</summary>
+        /// <summary>
+        /// Unity's public API index: RIVULET_UNITY_API when set, else ../shared/unity-api beside the project,
+        /// else /work/shared/unity-api. Null when none exists (the surface then cannot be verified here).
+        /// </summary>
         public static string SharedUnityApi(string projectRoot)
         {
             string fromEnvironment = Environment.GetEnvironmentVariable("RIVULET_UNITY_API");
             if (!string.IsNullOrEmpty(fromEnvironment))
                 return fromEnvironment;
-            return Path.GetFullPath(Path.Combine(projectRoot, "..", "shared", "unity-api"));
+            foreach (string candidate in new[] { Path.Combine(projectRoot, "..", "shared", "unity-api"), "/work/shared/unity-api" })
+                if (File.Exists(Path.Combine(candidate, "UnityEngine-2022.3.txt")))
+                    return Path.GetFullPath(candidate);
+            return null;
         }
 
         /// <summary>An index file by name: Unity's own (../shared/unity-api) or the transcribed URP / SRP Core ones (Headless/UnityApi/index).</summary>
@@ -55,10 +61,11 @@ namespace Rivulet.UnityCheck
             string own = Path.Combine(projectRoot, "Headless", "UnityApi", "index", name);
             if (File.Exists(own))
                 return own;
-            string shared = Path.Combine(SharedUnityApi(projectRoot), name);
-            if (File.Exists(shared))
+            string api = SharedUnityApi(projectRoot);
+            string shared = api == null ? null : Path.Combine(api, name);
+            if (shared != null && File.Exists(shared))
                 return shared;
-            throw new FileNotFoundException($"API index '{name}' is in neither Headless/UnityApi/index nor {SharedUnityApi(projectRoot)}.");
+            throw new FileNotFoundException($"API index '{name}' is in neither Headless/UnityApi/index nor Unity's API index ({api ?? "not found: set RIVULET_UNITY_API to the folder holding UnityEngine-2022.3.txt"}).");
         }
     }
 }

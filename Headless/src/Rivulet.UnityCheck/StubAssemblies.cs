@@ -32,6 +32,7 @@ namespace Rivulet.UnityCheck
                 NUnit = MetadataReference.CreateFromFile(ReferencePaths.NUnit36()),
             };
             var sources = new Dictionary<string, string>(StringComparer.Ordinal);
+            surfaces = surfaces.GroupBy(s => s.Assembly).Select(g => g.Count() == 1 ? g.First() : ApiSurface.Merge(g.ToArray())).ToArray();
             var byName = surfaces.ToDictionary(s => s.Assembly, StringComparer.Ordinal);
             var pending = new List<ApiSurface>(surfaces);
             while (pending.Count > 0)

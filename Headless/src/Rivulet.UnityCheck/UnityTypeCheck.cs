@@ -19,9 +19,10 @@ namespace Rivulet.UnityCheck
             ProjectRoot = projectRoot;
             Package = new UnityPackage(Path.Combine(projectRoot, "Packages", "com.rivulet.fluid"));
             Surfaces = ApiSurface.LoadAll(Path.Combine(projectRoot, "Headless", "UnityApi", "surface"));
-            SurfaceProblems = UnityVersion.All
-                .SelectMany(v => Surfaces.SelectMany(s => s.Verify(v, name => ReferencePaths.IndexFile(projectRoot, name))))
-                .ToArray();
+            IndexAvailable = ReferencePaths.SharedUnityApi(projectRoot) != null;
+            SurfaceProblems = IndexAvailable
+                ? UnityVersion.All.SelectMany(v => Surfaces.SelectMany(s => s.Verify(v, name => ReferencePaths.IndexFile(projectRoot, name)))).ToArray()
+                : Array.Empty<string>();
             Stubs = UnityVersion.All.ToDictionary(v => v.Name, v => StubAssemblies.Build(v, Surfaces));
             Results = BuildConfiguration.All().ToDictionary(c => c, c => new PackageCompiler(Package, Stubs[c.Version.Name]).Compile(c));
         }
@@ -31,6 +32,9 @@ namespace Rivulet.UnityCheck
         public UnityPackage Package { get; }
 
         public IReadOnlyList<ApiSurface> Surfaces { get; }
+
+        /// <summary>Whether Unity's API index was found (see <see cref="ReferencePaths.SharedUnityApi"/>).</summary>
+        public bool IndexAvailable { get; }
 
         /// <summary>Declared members that an index lacks: each one is a member real Unity does not have.</summary>
         public IReadOnlyList<string> SurfaceProblems { get; }

@@ -20,6 +20,8 @@ namespace Rivulet.Tests.Unity
         [Test]
         public void EveryDeclaredMemberExistsInRealUnity()
         {
+            if (!Check.IndexAvailable)
+                Assert.Ignore("Unity's API index (../shared/unity-api) is not on this machine, so the declared surface cannot be verified here; set RIVULET_UNITY_API.");
             Assert.That(Check.Surfaces.Sum(s => s.Lines.Count), Is.GreaterThan(0));
             Assert.That(Check.SurfaceProblems, Is.Empty);
         }

@@ -6,15 +6,8 @@ using Rivulet.Core.Scan;
 namespace Rivulet.Tests
 {
     /// <summary>The GPU exclusive prefix sum against a CPU reference, across group and level boundaries.</summary>
-    public sealed class PrefixSumTests
+    public sealed class PrefixSumTests : GpuTest
     {
-        IGpuDevice gpu;
-
-        [SetUp]
-        public void CreateDevice() => gpu = TestGpu.Create();
-
-        [TearDown]
-        public void ReleaseDevice() => gpu?.Dispose();
 
         [TestCase(1)]
         [TestCase(2)]
@@ -35,8 +28,8 @@ namespace Rivulet.Tests
             for (int i = 0; i < count; i++)
                 input[i] = (uint)random.Next(0, 1000);
 
-            using IGpuBuffer data = gpu.CreateBuffer("ScanData", GpuBufferType.Structured, count, sizeof(uint));
-            using var scan = new PrefixSum(gpu, count);
+            using IGpuBuffer data = Gpu.CreateBuffer("ScanData", GpuBufferType.Structured, count, sizeof(uint));
+            using var scan = new PrefixSum(Gpu, count);
             data.SetData(input, 0, 0, count);
             scan.ScanExclusive(data, count);
             var output = new uint[count];
@@ -49,7 +42,7 @@ namespace Rivulet.Tests
                     Assert.Fail($"element {i} of {count}: GPU {output[i]}, CPU {running}");
                 running += input[i];
             }
-            TestGpu.AssertHealthy(gpu);
+            TestGpu.AssertHealthy(Gpu);
         }
 
         [Test]
@@ -59,8 +52,8 @@ namespace Rivulet.Tests
             var input = new uint[capacity];
             for (int i = 0; i < capacity; i++)
                 input[i] = 1;
-            using IGpuBuffer data = gpu.CreateBuffer("ScanData", GpuBufferType.Structured, capacity, sizeof(uint));
-            using var scan = new PrefixSum(gpu, capacity);
+            using IGpuBuffer data = Gpu.CreateBuffer("ScanData", GpuBufferType.Structured, capacity, sizeof(uint));
+            using var scan = new PrefixSum(Gpu, capacity);
             data.SetData(input, 0, 0, capacity);
             scan.ScanExclusive(data, count);
             var output = new uint[capacity];
@@ -70,16 +63,16 @@ namespace Rivulet.Tests
             Assert.That(output[count - 1], Is.EqualTo((uint)(count - 1)));
             Assert.That(output[count], Is.EqualTo(1u), "elements past the count are untouched");
             Assert.That(output[capacity - 1], Is.EqualTo(1u));
-            TestGpu.AssertHealthy(gpu);
+            TestGpu.AssertHealthy(Gpu);
         }
 
         [Test]
         public void RejectsCountsBeyondWhatItWasSizedFor()
         {
-            using IGpuBuffer data = gpu.CreateBuffer("ScanData", GpuBufferType.Structured, 100, sizeof(uint));
-            using var scan = new PrefixSum(gpu, 50);
+            using IGpuBuffer data = Gpu.CreateBuffer("ScanData", GpuBufferType.Structured, 100, sizeof(uint));
+            using var scan = new PrefixSum(Gpu, 50);
             Assert.That(() => scan.ScanExclusive(data, 51), Throws.InstanceOf<ArgumentOutOfRangeException>());
-            Assert.That(() => new PrefixSum(gpu, 0), Throws.InstanceOf<ArgumentOutOfRangeException>());
+            Assert.That(() => new PrefixSum(Gpu, 0), Throws.InstanceOf<ArgumentOutOfRangeException>());
         }
     }
 }

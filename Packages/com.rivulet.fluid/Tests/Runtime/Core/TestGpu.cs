@@ -43,3 +43,22 @@ namespace Rivulet.Tests
         }
     }
 }
+
+namespace Rivulet.Tests
+{
+    /// <summary>Base of the GPU tests: a fresh device per test from <see cref="TestGpu"/>, released after it.</summary>
+    public abstract class GpuTest
+    {
+        protected IGpuDevice Gpu { get; private set; }
+
+        [SetUp]
+        public void CreateDevice() => Gpu = TestGpu.Create();
+
+        [TearDown]
+        public void ReleaseDevice()
+        {
+            Gpu?.Dispose();
+            Gpu = null;
+        }
+    }
+}

@@ -1,0 +1,92 @@
+using System;
+using System.Diagnostics;
+using System.IO;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Scan;
+using Rivulet.Vulkan;
+
+namespace Rivulet.Cli
+{
+    /// <summary>The `rivulet` commands.</summary>
+    public static class Commands
+    {
+        public const string Usage =
+            "usage: rivulet <command> [options]\n" +
+            "  devices                 list the Vulkan devices\n" +
+            "  smoke [--device D] [--count N] [--validation]\n" +
+            "                          run the package's prefix-sum kernel on N uints and check it against the CPU\n" +
+            "  help                    this text\n" +
+            "Device D: auto (default), an index from 'devices', or part of a name (llvmpipe).";
+
+        public static int Run(string[] args, TextWriter output)
+        {
+            if (args.Length == 0 || args[0] is "help" or "--help" or "-h")
+            {
+                output.WriteLine(Usage);
+                return args.Length == 0 ? 2 : 0;
+            }
+            var options = new Options(args, 1);
+            switch (args[0])
+            {
+                case "devices":
+                    options.ThrowIfUnused();
+                    foreach (string device in VulkanContext.ListDevices())
+                        output.WriteLine(device);
+                    return 0;
+                case "smoke":
+                    return Smoke(options, output);
+                default:
+                    throw new UsageException($"unknown command '{args[0]}'; commands are devices, smoke, help.");
+            }
+        }
+
+        static int Smoke(Options options, TextWriter output)
+        {
+            int count = options.Int("--count", 1_000_000, 1, PrefixSum.MaxSupportedCount);
+            string device = options.Text("--device", "auto");
+            bool validation = options.Flag("--validation");
+            options.ThrowIfUnused();
+
+            using var gpu = new VulkanGpuDevice(new VulkanOptions { Device = device, Validation = validation, Timing = true });
+            output.WriteLine($"device: {gpu.Capabilities.DeviceName}");
+            var random = new Random(1);
+            var input = new uint[count];
+            for (int i = 0; i < count; i++)
+                input[i] = (uint)random.Next(0, 1000);
+
+            using IGpuBuffer data = gpu.CreateBuffer("SmokeData", GpuBufferType.Structured, count, sizeof(uint));
+            using var scan = new PrefixSum(gpu, count);
+            data.SetData(input, 0, 0, count);
+            var clock = Stopwatch.StartNew();
+            scan.ScanExclusive(data, count);
+            gpu.Flush();
+            clock.Stop();
+            var result = new uint[count];
+            data.GetData(result, 0, 0, count);
+
+            uint running = 0;
+            for (int i = 0; i < count; i++)
+            {
+                if (result[i] != running)
+                {
+                    output.WriteLine($"FAILED: element {i}: GPU {result[i]}, CPU {running}");
+                    return 1;
+                }
+                running += input[i];
+            }
+            output.WriteLine($"prefix sum of {count:N0} uints matches the CPU: {gpu.Timings.Dispatches} dispatches, " +
+                             $"{gpu.Timings.TotalMilliseconds:F2} ms GPU, {clock.Elapsed.TotalMilliseconds:F1} ms wall");
+            foreach (var kernel in gpu.Timings.Kernels)
+                output.WriteLine($"  {kernel.Key,-28} {kernel.Value.Count,3} x {kernel.Value.MeanMilliseconds,8:F3} ms");
+            if (validation)
+            {
+                foreach (string message in gpu.ValidationMessages)
+                    output.WriteLine("validation: " + message);
+                if (gpu.ValidationMessages.Count > 0)
+                    return 1;
+                output.WriteLine("validation layer: no messages");
+            }
+            return 0;
+        }
+    }
+}

@@ -1,0 +1,54 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+
+namespace Rivulet.UnityCheck
+{
+    /// <summary>
+    /// Every GUID a prefab, scene, material or asset references must resolve to a .meta in the project (or be one
+    /// of Unity's built-in resources), and script / shader / compute-shader references must point at a file of
+    /// that kind, with the fileID Unity uses for it.
+    /// </summary>
+    public static class AssetReferences
+    {
+        static readonly string[] SerializedExtensions = { ".prefab", ".unity", ".mat", ".asset" };
+
+        public static IEnumerable<string> SerializedFiles(IEnumerable<string> roots) =>
+            roots.Where(Directory.Exists).SelectMany(r => Directory.EnumerateFiles(r, "*", SearchOption.AllDirectories))
+                .Where(f => SerializedExtensions.Contains(Path.GetExtension(f).ToLowerInvariant()) && !f.Contains($"{Path.DirectorySeparatorChar}.", StringComparison.Ordinal))
+                .OrderBy(f => f, StringComparer.Ordinal);
+
+        public static IReadOnlyList<string> Problems(IReadOnlyList<string> yamlRoots, IReadOnlyList<string> assetRoots)
+        {
+            var guids = MetaFiles.Guids(assetRoots);
+            var problems = new List<string>();
+            foreach (string file in SerializedFiles(yamlRoots))
+            {
+                UnityYaml yaml = UnityYaml.Load(file);
+                foreach (YamlReference reference in yaml.References)
+                {
+                    if (reference.Type == 0 || reference.IsBuiltIn)
+                        continue;
+                    if (!guids.TryGetValue(reference.Guid, out string target))
+                    {
+                        problems.Add($"{file}({reference.Line}): GUID {reference.Guid} does not resolve to any .meta in the project; the reference will be missing in Unity.");
+                        continue;
+                    }
+                    string extension = Path.GetExtension(target).ToLowerInvariant();
+                    string expected = reference.FileId switch
+                    {
+                        "11500000" => ".cs",
+                        "7200000" => ".compute",
+                        "4800000" => ".shader",
+                        "2100000" => ".mat",
+                        _ => null,
+                    };
+                    if (expected != null && extension != expected)
+                        problems.Add($"{file}({reference.Line}): fileID {reference.FileId} means a {expected} file, but GUID {reference.Guid} is {Path.GetFileName(target)}.");
+                }
+            }
+            return problems;
+        }
+    }
+}

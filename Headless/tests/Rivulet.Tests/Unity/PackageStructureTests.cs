@@ -1,0 +1,67 @@
+using System;
+using System.IO;
+using System.Linq;
+using NUnit.Framework;
+using Rivulet.UnityCheck;
+
+namespace Rivulet.Tests.Unity
+{
+    /// <summary>The package, the project manifest, the asmdefs, the .meta files and every serialized reference follow Unity's rules.</summary>
+    [Category("Unity")]
+    public sealed class PackageStructureTests
+    {
+        static string[] AssetRoots => new[] { Paths.PackageRoot, Path.Combine(Paths.ProjectRoot, "Assets") };
+
+        [Test]
+        public void PackageJsonFollowsUnityRules() => Assert.That(PackageRules.PackageJson(Paths.PackageRoot), Is.Empty);
+
+        [Test]
+        public void ProjectManifestEmbedsAndTestsThePackage() => Assert.That(PackageRules.ProjectManifest(Paths.ProjectRoot, Paths.PackageRoot), Is.Empty);
+
+        [Test]
+        public void AssemblyDefinitionsFollowUnityRules() => Assert.That(PackageRules.Asmdefs(new UnityPackage(Paths.PackageRoot)), Is.Empty);
+
+        [Test]
+        public void EveryImportedFileAndFolderHasAUniqueMeta()
+        {
+            Assert.That(MetaFiles.ImportedAssets(Paths.PackageRoot).Count(), Is.GreaterThan(10));
+            Assert.That(MetaFiles.Problems(AssetRoots), Is.Empty);
+        }
+
+        [Test]
+        public void EverySerializedReferenceResolves()
+        {
+            Assert.That(AssetReferences.SerializedFiles(AssetRoots), Is.Not.Empty);
+            Assert.That(AssetReferences.Problems(AssetRoots, AssetRoots), Is.Empty);
+        }
+
+        /// <summary>The checks themselves, on a package made broken on purpose in a temporary folder.</summary>
+        [Test]
+        public void TheChecksFindBrokenMetaFilesAndReferences()
+        {
+            string root = Path.Combine(Path.GetTempPath(), "rivulet-broken-" + Guid.NewGuid().ToString("N"));
+            try
+            {
+                Directory.CreateDirectory(Path.Combine(root, "Runtime"));
+                File.WriteAllText(Path.Combine(root, "Runtime.meta"), "fileFormatVersion: 2\nguid: 11111111111111111111111111111111\nfolderAsset: yes\nDefaultImporter:\n");
+                File.WriteAllText(Path.Combine(root, "Runtime", "A.cs"), "class A {}");
+                File.WriteAllText(Path.Combine(root, "Runtime", "A.cs.meta"), "fileFormatVersion: 2\nguid: 11111111111111111111111111111111\nMonoImporter:\n");
+                File.WriteAllText(Path.Combine(root, "Runtime", "B.cs"), "class B {}");
+                File.WriteAllText(Path.Combine(root, "Runtime", "Gone.cs.meta"), "fileFormatVersion: 2\nguid: 22222222222222222222222222222222\nMonoImporter:\n");
+                File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset"), "--- !u!114 &11400000\nMonoBehaviour:\n  m_Script: {fileID: 11500000, guid: 33333333333333333333333333333333, type: 3}\n");
+                File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset.meta"), "fileFormatVersion: 2\nguid: 4444444444444444444444444444444G\nNativeFormatImporter:\n");
+
+                var meta = MetaFiles.Problems(new[] { root });
+                Assert.That(meta, Has.Some.Contains("B.cs: no .meta file"));
+                Assert.That(meta, Has.Some.Contains("is also used by"));
+                Assert.That(meta, Has.Some.Contains("orphan .meta"));
+                Assert.That(meta, Has.Some.Contains("32 lowercase hexadecimal"));
+                Assert.That(AssetReferences.Problems(new[] { root }, new[] { root }), Has.Some.Contains("GUID 33333333333333333333333333333333 does not resolve"));
+            }
+            finally
+            {
+                Directory.Delete(root, true);
+            }
+        }
+    }
+}
