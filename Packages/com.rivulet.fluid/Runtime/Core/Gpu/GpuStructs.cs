@@ -1,0 +1,86 @@
+using System.Numerics;
+using System.Runtime.InteropServices;
+
+namespace Rivulet.Core.Gpu
+{
+    // GPU element types. Each mirrors a struct in Shaders/Include/Particles.hlsl; every float3 is followed by a
+    // 4-byte field and each size is a multiple of 16 bytes, so the std430 layout (Vulkan, Metal, GLES) equals
+    // this tight C# layout and Unity's D3D layout. A test compares each size with the reflected stride.
+
+    /// <summary>One fluid particle: position, stable id, velocity and the density last evaluated at it.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct FluidParticle
+    {
+        public Vector3 Position;
+
+        /// <summary>Identity that survives the per-step reordering into cell order. Bits 30-31 are per-step flags on the GPU.</summary>
+        public uint Id;
+
+        public Vector3 Velocity;
+
+        /// <summary>Summation density rho_i, written by the density kernel.</summary>
+        public float Density;
+
+        public const int Stride = 32;
+    }
+
+    /// <summary>
+    /// One boundary particle (walls, obstacle surfaces): position, Akinci et al. (2012) boundary mass
+    /// psi_b = rho0 / sum_k W_bk, velocity (of the obstacle it belongs to) and the obstacle index.
+    /// </summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct BoundaryParticle
+    {
+        public Vector3 Position;
+        public float Psi;
+        public Vector3 Velocity;
+
+        /// <summary>Obstacle index, or <see cref="NoObstacle"/> for the container walls.</summary>
+        public uint Obstacle;
+
+        public const uint NoObstacle = 0xFFFFFFFFu;
+        public const int Stride = 32;
+    }
+
+    /// <summary>A (key, value) pair for sorting: cell index and particle index.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct SortPair
+    {
+        public uint Key;
+        public uint Value;
+
+        public const int Stride = 8;
+    }
+
+    /// <summary>
+    /// An obstacle as the GPU sees it: rigid pose (rotation quaternion x, y, z, w and position), shape
+    /// parameters, velocities for moving obstacles, and where its surface samples are.
+    /// </summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct ObstacleRecord
+    {
+        public Vector4 Rotation;
+        public Vector3 Position;
+        public uint Shape;
+        public Vector3 Extents;
+        public float Friction;
+        public Vector3 LinearVelocity;
+        public uint FirstSample;
+        public Vector3 AngularVelocity;
+        public uint SampleCount;
+
+        public const int Stride = 80;
+    }
+
+    /// <summary>The force and torque (about the obstacle's position) the fluid exerted on one obstacle.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct ObstacleForce
+    {
+        public Vector3 Force;
+        public float Padding0;
+        public Vector3 Torque;
+        public float Padding1;
+
+        public const int Stride = 32;
+    }
+}

@@ -1,0 +1,150 @@
+using System;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Sort;
+
+namespace Rivulet.Core.Grid
+{
+    /// <summary>
+    /// Sorts particles into the uniform grid on the GPU (Shaders/Compute/Grid/GridHash.compute): hashes each to
+    /// its cell, sorts the (cell, index) pairs, reorders the particle data into cell order and records each
+    /// cell's range in the cell table, per particle set (fluid, static boundary, dynamic boundary). The table
+    /// is cleared over the number of cells, and an empty cell is marked by a start of 0xFFFFFFFF.
+    /// </summary>
+    public sealed class GridHash : IDisposable
+    {
+        public const int FluidSet = 0, StaticBoundarySet = 1, DynamicBoundarySet = 2, SetCount = 3;
+
+        /// <summary>Cell-table value of an empty cell's start (RV_EMPTY_CELL).</summary>
+        public const uint EmptyCell = 0xFFFFFFFFu;
+
+        readonly IComputeProgram program;
+        readonly BitonicSort sort;
+        readonly int hashParticles, hashBoundary, reorderParticles, reorderBoundary, clearCells, findRanges;
+        readonly int particlesId, sortedParticlesId, boundarySourceId, boundaryId, pairsId, sortedPairsId, cellTableId;
+        readonly int particleCountId, hashCountId, boundaryCapacityId, targetOffsetId, clearSetsId, rangeSetId;
+        readonly IGpuBuffer fluidPairs;
+        readonly IGpuBuffer boundaryPairs;
+        bool disposed;
+
+        public GridHash(IGpuDevice gpu, GridLayout layout, int maxFluid, int maxBoundarySet)
+        {
+            Layout = layout ?? throw new ArgumentNullException(nameof(layout));
+            program = gpu.LoadComputeProgram("GridHash");
+            sort = new BitonicSort(gpu);
+            hashParticles = program.FindKernel("HashParticles");
+            hashBoundary = program.FindKernel("HashBoundary");
+            reorderParticles = program.FindKernel("ReorderParticles");
+            reorderBoundary = program.FindKernel("ReorderBoundary");
+            clearCells = program.FindKernel("ClearCells");
+            findRanges = program.FindKernel("FindCellRanges");
+            particlesId = gpu.PropertyToId("_Particles");
+            sortedParticlesId = gpu.PropertyToId("_SortedParticles");
+            boundarySourceId = gpu.PropertyToId("_BoundarySource");
+            boundaryId = gpu.PropertyToId("_Boundary");
+            pairsId = gpu.PropertyToId("_SortPairs");
+            sortedPairsId = gpu.PropertyToId("_SortedPairs");
+            cellTableId = gpu.PropertyToId("_CellTable");
+            particleCountId = gpu.PropertyToId("_ParticleCount");
+            hashCountId = gpu.PropertyToId("_HashCount");
+            boundaryCapacityId = gpu.PropertyToId("_BoundaryCapacity");
+            targetOffsetId = gpu.PropertyToId("_TargetOffset");
+            clearSetsId = gpu.PropertyToId("_ClearSets");
+            rangeSetId = gpu.PropertyToId("_RangeSet");
+
+            CellTable = gpu.CreateBuffer("Rivulet.CellTable", GpuBufferType.Structured, layout.CellCount * SetCount, 8);
+            fluidPairs = gpu.CreateBuffer("Rivulet.FluidSortPairs", GpuBufferType.Structured, BitonicSort.PaddedCount(Math.Max(1, maxFluid)), SortPair.Stride);
+            boundaryPairs = gpu.CreateBuffer("Rivulet.BoundarySortPairs", GpuBufferType.Structured, BitonicSort.PaddedCount(Math.Max(1, maxBoundarySet)), SortPair.Stride);
+            GridUniforms.Apply(program, gpu, layout);
+            Clear((1 << SetCount) - 1);
+        }
+
+        public GridLayout Layout { get; }
+
+        /// <summary>uint2 (start, end) per cell and set, at cell * 3 + set.</summary>
+        public IGpuBuffer CellTable { get; }
+
+        /// <summary>The sorted (cell, index) pairs of the last fluid hash.</summary>
+        public IGpuBuffer FluidPairs => fluidPairs;
+
+        /// <summary>Empties the given sets (bit per set) in every cell.</summary>
+        public void Clear(int setMask)
+        {
+            program.SetInt(clearSetsId, setMask);
+            program.SetBuffer(clearCells, cellTableId, CellTable);
+            program.Dispatch(clearCells, DispatchSize.GroupsFor(Layout.CellCount, DispatchSize.ThreadsPerGroup), 1, 1);
+        }
+
+        /// <summary>
+        /// Hashes and sorts <paramref name="count"/> fluid particles of <paramref name="particles"/>, writes them in
+        /// cell order to <paramref name="sorted"/> and rebuilds the fluid set of the cell table. The caller then
+        /// treats <paramref name="sorted"/> as the current state.
+        /// </summary>
+        public void SortFluid(IGpuBuffer particles, IGpuBuffer sorted, int count)
+        {
+            if (count <= 0)
+                return;
+            int groups = DispatchSize.GroupsFor(count, DispatchSize.ThreadsPerGroup);
+            program.SetInt(particleCountId, count);
+            program.SetInt(hashCountId, count);
+            program.SetBuffer(hashParticles, particlesId, particles);
+            program.SetBuffer(hashParticles, pairsId, fluidPairs);
+            program.Dispatch(hashParticles, groups, 1, 1);
+            sort.Sort(fluidPairs, count);
+            program.SetBuffer(reorderParticles, particlesId, particles);
+            program.SetBuffer(reorderParticles, sortedPairsId, fluidPairs);
+            program.SetBuffer(reorderParticles, sortedParticlesId, sorted);
+            program.Dispatch(reorderParticles, groups, 1, 1);
+            Ranges(fluidPairs, count, 0, FluidSet);
+        }
+
+        /// <summary>
+        /// Sorts <paramref name="count"/> boundary particles of <paramref name="source"/> by cell into
+        /// <paramref name="boundary"/> from <paramref name="offset"/>, and rebuilds that set's ranges.
+        /// </summary>
+        public void SortBoundary(IGpuBuffer source, int count, IGpuBuffer boundary, int offset, int set)
+        {
+            if (set != StaticBoundarySet && set != DynamicBoundarySet)
+                throw new ArgumentOutOfRangeException(nameof(set), set, "Boundary particles go into set 1 (static) or 2 (dynamic).");
+            Clear(1 << set);
+            if (count <= 0)
+                return;
+            if (count > boundaryPairs.Count)
+                throw new GpuException($"{count} boundary particles exceed the {boundaryPairs.Count} this grid hash was sized for.");
+            int groups = DispatchSize.GroupsFor(count, DispatchSize.ThreadsPerGroup);
+            program.SetInt(hashCountId, count);
+            program.SetInt(boundaryCapacityId, boundary.Count);
+            program.SetInt(targetOffsetId, offset);
+            program.SetBuffer(hashBoundary, boundarySourceId, source);
+            program.SetBuffer(hashBoundary, pairsId, boundaryPairs);
+            program.Dispatch(hashBoundary, groups, 1, 1);
+            sort.Sort(boundaryPairs, count);
+            program.SetBuffer(reorderBoundary, boundarySourceId, source);
+            program.SetBuffer(reorderBoundary, sortedPairsId, boundaryPairs);
+            program.SetBuffer(reorderBoundary, boundaryId, boundary);
+            program.Dispatch(reorderBoundary, groups, 1, 1);
+            Ranges(boundaryPairs, count, offset, set);
+        }
+
+        void Ranges(IGpuBuffer pairs, int count, int offset, int set)
+        {
+            if (set == FluidSet)
+                Clear(1 << FluidSet);
+            program.SetInt(hashCountId, count);
+            program.SetInt(targetOffsetId, offset);
+            program.SetInt(rangeSetId, set);
+            program.SetBuffer(findRanges, sortedPairsId, pairs);
+            program.SetBuffer(findRanges, cellTableId, CellTable);
+            program.Dispatch(findRanges, DispatchSize.GroupsFor(count, DispatchSize.ThreadsPerGroup), 1, 1);
+        }
+
+        public void Dispose()
+        {
+            if (disposed)
+                return;
+            disposed = true;
+            CellTable.Dispose();
+            fluidPairs.Dispose();
+            boundaryPairs.Dispose();
+        }
+    }
+}

@@ -1,0 +1,155 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using Rivulet.Core.Boundaries;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Sph;
+
+namespace Rivulet.Core.Obstacles
+{
+    /// <summary>
+    /// The obstacles a solver knows, on the CPU: their records (shape, pose, velocity) and their surface samples
+    /// with boundary masses, within capacities fixed when the solver is made. Adding or removing re-uploads the
+    /// samples; a pose change only the records, once before the next step. Slots are reused; handles are indices.
+    /// </summary>
+    public sealed class ObstacleSet
+    {
+        readonly ObstacleRecord[] records;
+        readonly List<Vector3>[] samples;
+        readonly float[][] volumes;
+        readonly bool[] used;
+        readonly BoundaryParticle[] packed;
+        readonly float spacing;
+        readonly SmoothingKernel kernel;
+        readonly float restDensity;
+
+        public ObstacleSet(int capacity, int sampleCapacity, float spacing, SmoothingKernel kernel, float restDensity)
+        {
+            Capacity = capacity;
+            SampleCapacity = sampleCapacity;
+            this.spacing = spacing;
+            this.kernel = kernel;
+            this.restDensity = restDensity;
+            records = new ObstacleRecord[Math.Max(1, capacity)];
+            samples = new List<Vector3>[Math.Max(1, capacity)];
+            volumes = new float[Math.Max(1, capacity)][];
+            used = new bool[Math.Max(1, capacity)];
+            packed = new BoundaryParticle[Math.Max(1, sampleCapacity)];
+        }
+
+        public int Capacity { get; }
+
+        public int SampleCapacity { get; }
+
+        /// <summary>Slots in use, up to the highest used one (the GPU loops over this many records).</summary>
+        public int ActiveCount { get; private set; }
+
+        public int SampleCount { get; private set; }
+
+        public bool RecordsDirty { get; private set; }
+
+        public bool SamplesDirty { get; private set; }
+
+        public ObstacleRecord[] Records => records;
+
+        public BoundaryParticle[] PackedSamples => packed;
+
+        public int Add(ObstacleDescription description, ObstaclePose pose)
+        {
+            if (description == null)
+                throw new ArgumentNullException(nameof(description));
+            if (!pose.IsFinite)
+                throw new ArgumentException("The obstacle pose must be finite, with a non-zero rotation.", nameof(pose));
+            int slot = Array.IndexOf(used, false);
+            if (slot < 0 || slot >= Capacity)
+                throw new InvalidOperationException($"All {Capacity} obstacle slots are in use; raise MaxObstacles when creating the solver.");
+            Vector3 extents = description.Extents;
+            if (description.Shape == ObstacleShape.Mesh)
+                extents = MeshSampler.Bounds(description.Vertices ?? Array.Empty<Vector3>()).HalfSize;
+            List<Vector3> points = ObstacleSampler.Sample(description, spacing);
+            if (SampleCount + points.Count > SampleCapacity)
+                throw new InvalidOperationException(
+                    $"This obstacle needs {points.Count} surface samples at spacing {spacing} m but only {SampleCapacity - SampleCount} of {SampleCapacity} are free; raise MaxObstacleSamples or use a coarser mesh.");
+            if (!(description.Friction >= 0f && description.Friction <= 1f))
+                throw new ArgumentException($"Obstacle friction must be between 0 and 1 (got {description.Friction}).", nameof(description));
+
+            used[slot] = true;
+            samples[slot] = points;
+            volumes[slot] = BoundaryVolumes.Compute(points, kernel, restDensity);
+            records[slot] = new ObstacleRecord { Shape = (uint)description.Shape, Extents = extents, Friction = description.Friction };
+            SetPose(slot, pose);
+            Repack();
+            return slot;
+        }
+
+        public void Remove(int handle)
+        {
+            Check(handle);
+            used[handle] = false;
+            samples[handle] = null;
+            volumes[handle] = null;
+            records[handle] = default;
+            Repack();
+        }
+
+        public void Clear()
+        {
+            for (int i = 0; i < used.Length; i++)
+            {
+                used[i] = false;
+                samples[i] = null;
+                volumes[i] = null;
+                records[i] = default;
+            }
+            Repack();
+        }
+
+        /// <summary>Moves an obstacle; allocation-free, for every frame.</summary>
+        public void SetPose(int handle, ObstaclePose pose)
+        {
+            Check(handle);
+            if (!pose.IsFinite)
+                throw new ArgumentException("The obstacle pose must be finite, with a non-zero rotation.", nameof(pose));
+            Quaternion q = Quaternion.Normalize(pose.Rotation);
+            ref ObstacleRecord record = ref records[handle];
+            record.Rotation = new Vector4(q.X, q.Y, q.Z, q.W);
+            record.Position = pose.Position;
+            record.LinearVelocity = pose.LinearVelocity;
+            record.AngularVelocity = pose.AngularVelocity;
+            RecordsDirty = true;
+        }
+
+        public bool IsUsed(int handle) => handle >= 0 && handle < Capacity && used[handle];
+
+        public void MarkUploaded()
+        {
+            RecordsDirty = false;
+            SamplesDirty = false;
+        }
+
+        void Check(int handle)
+        {
+            if (!IsUsed(handle))
+                throw new ArgumentException($"Obstacle {handle} does not exist (removed, or never added).", nameof(handle));
+        }
+
+        void Repack()
+        {
+            int count = 0;
+            ActiveCount = 0;
+            for (int slot = 0; slot < Capacity; slot++)
+            {
+                if (!used[slot])
+                    continue;
+                ActiveCount = slot + 1;
+                records[slot].FirstSample = (uint)count;
+                records[slot].SampleCount = (uint)samples[slot].Count;
+                for (int k = 0; k < samples[slot].Count; k++)
+                    packed[count++] = new BoundaryParticle { Position = samples[slot][k], Psi = volumes[slot][k], Obstacle = (uint)slot };
+            }
+            SampleCount = count;
+            RecordsDirty = true;
+            SamplesDirty = true;
+        }
+    }
+}

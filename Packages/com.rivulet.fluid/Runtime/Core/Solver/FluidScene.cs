@@ -1,0 +1,39 @@
+using System.Collections.Generic;
+using System.Numerics;
+using Rivulet.Core.Geometry;
+using Rivulet.Core.Sph;
+
+namespace Rivulet.Core.Solver
+{
+    /// <summary>Everything a <see cref="FluidSolver"/> is built from: parameters, the container, the fluid, and capacities.</summary>
+    public sealed class FluidScene
+    {
+        public FluidParameters Parameters { get; set; } = new FluidParameters();
+
+        /// <summary>The space the fluid lives in; walls of boundary particles surround it (except on periodic axes).</summary>
+        public Bounds Container { get; set; }
+
+        /// <summary>Initial particle positions; fill boxes with <see cref="Setup.ParticlesFromBounds.Fill"/>.</summary>
+        public IReadOnlyList<Vector3> FluidPositions { get; set; }
+
+        /// <summary>Initial velocities (optional; zero when null).</summary>
+        public IReadOnlyList<Vector3> FluidVelocities { get; set; }
+
+        /// <summary>The fluid's initial height, for the automatic speed of sound c = 10 sqrt(2 |g| H); measured from the positions when 0.</summary>
+        public float FluidHeight { get; set; }
+
+        public int MaxObstacles { get; set; } = 16;
+
+        /// <summary>Surface samples all obstacles together may have.</summary>
+        public int MaxObstacleSamples { get; set; } = 16384;
+
+        /// <summary>Neighbour list capacity; 0 applies the seed's rule (<see cref="Neighbours.NeighbourSearch.CapacityFor"/>).</summary>
+        public int NeighbourCapacity { get; set; }
+
+        /// <summary>Use the groupshared neighbour cache in the density and force kernels (same results, different memory traffic).</summary>
+        public bool NeighbourCache { get; set; }
+
+        /// <summary>Called with every warning (a clamped time step, a substep cap...). Unity routes it to the console.</summary>
+        public System.Action<string> Warning { get; set; }
+    }
+}

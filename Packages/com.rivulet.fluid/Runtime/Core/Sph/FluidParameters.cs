@@ -1,0 +1,111 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+
+namespace Rivulet.Core.Sph
+{
+    /// <summary>
+    /// The physical and numerical parameters of a simulation, in SI units. Every value can be changed between
+    /// steps (live tuning) except <see cref="ParticleRadius"/> and <see cref="SupportScale"/>, which fix the
+    /// particle spacing and so the buffer sizes; changing those needs a new solver.
+    /// </summary>
+    public sealed class FluidParameters
+    {
+        /// <summary>Half the particle spacing (m). Spacing = 2 r; particle mass = rho0 spacing^3.</summary>
+        public float ParticleRadius { get; set; } = 0.025f;
+
+        /// <summary>Support radius of the smoothing kernels in particle radii: h = SupportScale r (default 4, so h = 2 spacings).</summary>
+        public float SupportScale { get; set; } = 4f;
+
+        /// <summary>Rest density rho0 (kg/m^3); water is 1000.</summary>
+        public float RestDensity { get; set; } = 1000f;
+
+        /// <summary>
+        /// Numerical speed of sound c (m/s) of the Tait equation. 0 picks 10 sqrt(2 g H) from the fluid's initial
+        /// height H, the usual weakly-compressible choice (c >= 10 v_max keeps density errors near 1%).
+        /// </summary>
+        public float SpeedOfSound { get; set; }
+
+        /// <summary>Kinematic viscosity nu (m^2/s) of the finite-difference Laplacian term; water is 1e-6.</summary>
+        public float Viscosity { get; set; } = 1e-6f;
+
+        /// <summary>Monaghan artificial viscosity alpha (dimensionless, 0 disables); damps noise in weakly compressible flows.</summary>
+        public float ArtificialViscosity { get; set; } = 0.05f;
+
+        /// <summary>Cohesion coefficient k of F_i = -k sum_j m_j (x_i - x_j) W_ij (Becker and Teschner 2007); 0 disables.</summary>
+        public float SurfaceTension { get; set; }
+
+        public Vector3 Gravity { get; set; } = new Vector3(0f, -9.81f, 0f);
+
+        /// <summary>A uniform acceleration added to gravity (m/s^2), for game effects (wind, shaking).</summary>
+        public Vector3 ExternalAcceleration { get; set; }
+
+        /// <summary>Courant number: dt <= Cfl h / (c + v_max). Default 0.4.</summary>
+        public float CflNumber { get; set; } = 0.4f;
+
+        /// <summary>A fixed substep (s); 0 (default) uses the CFL limit. Values above the limit are clamped with a warning.</summary>
+        public float TimeStep { get; set; }
+
+        /// <summary>Most substeps one frame may run; beyond it the simulation runs slower than real time instead of unstable.</summary>
+        public int MaxSubstepsPerFrame { get; set; } = 8;
+
+        /// <summary>
+        /// Speeds are clamped to this fraction of c (default 0.3) so that the CFL step, computed from c + v_max,
+        /// holds without reading velocities back; impulses cannot push particles past it.
+        /// </summary>
+        public float SpeedLimitFraction { get; set; } = 0.3f;
+
+        /// <summary>Tangential velocity kept per contact with container walls: 0 = no-slip ... 1 = free slip.</summary>
+        public float WallSlip { get; set; } = 1f;
+
+        /// <summary>Axes along which the simulation box wraps around instead of having walls.</summary>
+        public bool PeriodicX { get; set; }
+
+        public bool PeriodicY { get; set; }
+
+        public bool PeriodicZ { get; set; }
+
+        public float Spacing => 2f * ParticleRadius;
+
+        public float SupportRadius => SupportScale * ParticleRadius;
+
+        public float ParticleMass => RestDensity * Spacing * Spacing * Spacing;
+
+        public FluidParameters Clone() => (FluidParameters)MemberwiseClone();
+
+        /// <summary>What is wrong with these values, each as one actionable sentence; empty when they are usable.</summary>
+        public IReadOnlyList<string> Validate()
+        {
+            var problems = new List<string>();
+            if (!(ParticleRadius > 0f) || float.IsInfinity(ParticleRadius))
+                problems.Add($"ParticleRadius must be a positive length in metres (got {ParticleRadius}); 0.01 to 0.1 suits game scenes.");
+            if (!(SupportScale >= 3f && SupportScale <= 8f))
+                problems.Add($"SupportScale must be between 3 and 8 particle radii (got {SupportScale}); 4 is the default.");
+            if (!(RestDensity > 0f) || float.IsInfinity(RestDensity))
+                problems.Add($"RestDensity must be a positive density in kg/m^3 (got {RestDensity}); water is 1000.");
+            if (!(SpeedOfSound >= 0f) || float.IsInfinity(SpeedOfSound))
+                problems.Add($"SpeedOfSound must be 0 (automatic) or a positive speed in m/s (got {SpeedOfSound}).");
+            if (!(Viscosity >= 0f) || float.IsInfinity(Viscosity))
+                problems.Add($"Viscosity must be a non-negative kinematic viscosity in m^2/s (got {Viscosity}).");
+            if (!(ArtificialViscosity >= 0f && ArtificialViscosity <= 1f))
+                problems.Add($"ArtificialViscosity must be between 0 and 1 (got {ArtificialViscosity}).");
+            if (!(SurfaceTension >= 0f) || float.IsInfinity(SurfaceTension))
+                problems.Add($"SurfaceTension must be 0 (off) or positive (got {SurfaceTension}).");
+            if (!IsFinite(Gravity) || !IsFinite(ExternalAcceleration))
+                problems.Add("Gravity and ExternalAcceleration must be finite vectors.");
+            if (!(CflNumber > 0f && CflNumber <= 0.5f))
+                problems.Add($"CflNumber must be in (0, 0.5] (got {CflNumber}); 0.4 is the default.");
+            if (!(TimeStep >= 0f) || float.IsInfinity(TimeStep))
+                problems.Add($"TimeStep must be 0 (CFL limit) or a positive time in seconds (got {TimeStep}).");
+            if (MaxSubstepsPerFrame < 1 || MaxSubstepsPerFrame > 256)
+                problems.Add($"MaxSubstepsPerFrame must be 1 to 256 (got {MaxSubstepsPerFrame}).");
+            if (!(SpeedLimitFraction > 0f && SpeedLimitFraction <= 1f))
+                problems.Add($"SpeedLimitFraction must be in (0, 1] (got {SpeedLimitFraction}).");
+            if (!(WallSlip >= 0f && WallSlip <= 1f))
+                problems.Add($"WallSlip must be between 0 and 1 (got {WallSlip}).");
+            return problems;
+        }
+
+        static bool IsFinite(Vector3 v) => float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z);
+    }
+}

@@ -1,0 +1,91 @@
+#ifndef RIVULET_GRID_INCLUDED
+#define RIVULET_GRID_INCLUDED
+
+// The uniform hash grid (GridLayout.cs is the CPU twin): cell index hz*dx*dy + hy*dx + hx with
+// h_a = floor((r_a - min_a) / cell_a). Out-of-grid positions clamp to the border cell; periodic axes wrap.
+// The cell table holds, for every cell and each particle set (fluid, static boundary, dynamic boundary),
+// the range [start, end) of that set's particles in the cell, with start = RV_EMPTY_CELL when there are none.
+
+#define RV_EMPTY_CELL 0xFFFFFFFFu
+#define RV_SET_FLUID 0u
+#define RV_SET_STATIC_BOUNDARY 1u
+#define RV_SET_DYNAMIC_BOUNDARY 2u
+#define RV_SET_COUNT 3u
+
+float4 _GridMin;       // xyz: lower corner of the grid
+float4 _GridCellSize;  // xyz: cell edge per axis (>= h)
+float4 _GridPeriod;    // xyz: grid extent, the period of periodic axes
+uint _GridDimX;
+uint _GridDimY;
+uint _GridDimZ;
+uint _GridCellCount;
+uint _GridPeriodic;    // bit 0 X, bit 1 Y, bit 2 Z
+
+int RvWrapOrClamp(int c, uint cells, bool periodic)
+{
+    if (periodic)
+        return (c % (int)cells + (int)cells) % (int)cells;
+    return clamp(c, 0, (int)cells - 1);
+}
+
+int3 RvCellCoordinates(float3 position)
+{
+    int3 c = (int3)floor((position - _GridMin.xyz) / _GridCellSize.xyz);
+    return int3(
+        RvWrapOrClamp(c.x, _GridDimX, (_GridPeriodic & 1u) != 0u),
+        RvWrapOrClamp(c.y, _GridDimY, (_GridPeriodic & 2u) != 0u),
+        RvWrapOrClamp(c.z, _GridDimZ, (_GridPeriodic & 4u) != 0u));
+}
+
+uint RvCellIndex(int3 c)
+{
+    return ((uint)c.z * _GridDimY + (uint)c.y) * _GridDimX + (uint)c.x;
+}
+
+uint RvCellOf(float3 position)
+{
+    return RvCellIndex(RvCellCoordinates(position));
+}
+
+// The neighbouring cell at offset, or -1 when it lies past a non-periodic edge.
+int RvNeighbourCell(int3 cell, int3 offset)
+{
+    int3 c = cell + offset;
+    uint3 dims = uint3(_GridDimX, _GridDimY, _GridDimZ);
+    [unroll] for (uint axis = 0u; axis < 3u; axis++)
+    {
+        bool periodic = (_GridPeriodic & (1u << axis)) != 0u;
+        if (periodic)
+            c[axis] = (c[axis] + (int)dims[axis]) % (int)dims[axis];
+        else if (c[axis] < 0 || c[axis] >= (int)dims[axis])
+            return -1;
+    }
+    return (int)RvCellIndex(c);
+}
+
+// x_i - x_j, folded to the nearest periodic image on wrapping axes.
+float3 RvSeparation(float3 a, float3 b)
+{
+    float3 d = a - b;
+    [unroll] for (uint axis = 0u; axis < 3u; axis++)
+        if ((_GridPeriodic & (1u << axis)) != 0u)
+            d[axis] -= _GridPeriod[axis] * round(d[axis] / _GridPeriod[axis]);
+    return d;
+}
+
+// Puts a position back into the periodic domain along wrapping axes.
+float3 RvWrapPosition(float3 position)
+{
+    float3 p = position;
+    [unroll] for (uint axis = 0u; axis < 3u; axis++)
+        if ((_GridPeriodic & (1u << axis)) != 0u)
+            p[axis] = _GridMin[axis] + (p[axis] - _GridMin[axis]) - _GridPeriod[axis] * floor((p[axis] - _GridMin[axis]) / _GridPeriod[axis]);
+    return p;
+}
+
+uint RvCellTableIndex(uint cell, uint set)
+{
+    return cell * RV_SET_COUNT + set;
+}
+
+#endif
