@@ -2,6 +2,7 @@ using System;
 using System.Diagnostics;
 using System.IO;
 using Rivulet.Core.Gpu;
+using Rivulet.Cli.Run;
 using Rivulet.Core.Scan;
 using Rivulet.Vulkan;
 
@@ -12,19 +13,28 @@ namespace Rivulet.Cli
     {
         public const string Usage =
             "usage: rivulet <command> [options]\n" +
+            "  run <explosion|wave|dam-break|hydrostatic> [--particles N | --radius R] [--seconds S] [--substeps K]\n" +
+            "      [--fps F] [--device D] [--out DIR] [--seed N] [--snapshots t1,t2,...] [--width W] [--height H] [--validation]\n" +
+            "                          simulate a scene; write frames, series.csv, summary.json, snapshots\n" +
+            "  bench [--counts N1,N2,...] [--substeps K] [--warmup K] [--device D] [--out DIR]\n" +
+            "                          per-kernel GPU timings, ms per substep and memory for a sweep of particle counts\n" +
             "  devices                 list the Vulkan devices\n" +
             "  smoke [--device D] [--count N] [--validation]\n" +
             "                          run the package's prefix-sum kernel on N uints and check it against the CPU\n" +
             "  help                    this text\n" +
             "Device D: auto (default), an index from 'devices', or part of a name (llvmpipe).";
 
-        public static int Run(string[] args, TextWriter output)
+        public static int Run(string[] args, TextWriter output, TextWriter errors)
         {
             if (args.Length == 0 || args[0] is "help" or "--help" or "-h")
             {
                 output.WriteLine(Usage);
                 return args.Length == 0 ? 2 : 0;
             }
+            if (args[0] == "run")
+                return RunCommand.Execute(args, output, errors);
+            if (args[0] == "bench")
+                return BenchCommand.Execute(args, output, errors);
             var options = new Options(args, 1);
             switch (args[0])
             {
@@ -36,7 +46,7 @@ namespace Rivulet.Cli
                 case "smoke":
                     return Smoke(options, output);
                 default:
-                    throw new UsageException($"unknown command '{args[0]}'; commands are devices, smoke, help.");
+                    throw new UsageException($"unknown command '{args[0]}'; commands are run, bench, devices, smoke, help.");
             }
         }
 

@@ -63,11 +63,18 @@ namespace Rivulet.UnityCheck
             foreach (string root in roots.Where(Directory.Exists))
                 foreach (string meta in Directory.EnumerateFiles(root, "*.meta", SearchOption.AllDirectories))
                 {
-                    Match match = GuidLine.Match(File.ReadAllText(meta));
-                    if (match.Success)
-                        guids.TryAdd(match.Groups["guid"].Value, meta[..^5]);
+                    string guid = Guid(meta);
+                    if (guid != null)
+                        guids.TryAdd(guid, meta[..^5]);
                 }
             return guids;
+        }
+
+        /// <summary>The GUID a .meta file declares, or null when it declares none.</summary>
+        public static string Guid(string metaPath)
+        {
+            Match match = GuidLine.Match(File.ReadAllText(metaPath));
+            return match.Success ? match.Groups["guid"].Value : null;
         }
 
         public static IReadOnlyList<string> Problems(IReadOnlyList<string> roots)
@@ -95,6 +102,8 @@ namespace Rivulet.UnityCheck
                     else
                         seen[guid.Groups["guid"].Value] = asset;
                     bool isFolder = Directory.Exists(asset);
+                    if (isFolder && !Directory.EnumerateFileSystemEntries(asset).Any())
+                        problems.Add($"{asset}: empty folder; git does not keep it, so a clean clone has an orphan .meta. Delete the folder and its .meta.");
                     if (isFolder != text.Contains("folderAsset: yes", StringComparison.Ordinal))
                         problems.Add($"{meta}: {(isFolder ? "a folder's .meta needs 'folderAsset: yes'" : "a file's .meta must not say 'folderAsset: yes'")}.");
                     string importer = ExpectedImporter(asset);

@@ -143,10 +143,9 @@ namespace Rivulet.Vulkan
         {
             Matrix4x4 data = value.Data;
             float* source = (float*)Unsafe.AsPointer(ref data);
-            int scalars = TypeLayout.ScalarCount(slot.Info.Type);
             if (slot.Kind == UniformKind.Matrix && !slot.Info.RowMajor)
                 throw new GpuException($"uniform '{slot.Info.Name}' is column-major in SPIR-V; the host uploads Unity's memory order only for row_major reflection.");
-            System.Buffer.MemoryCopy(source, destination, scalars * 4, scalars * 4);
+            System.Buffer.MemoryCopy(source, destination, slot.Bytes, slot.Bytes);
         }
 
         void Set(int nameId, UniformKind kind, string setter, Matrix4x4 data)

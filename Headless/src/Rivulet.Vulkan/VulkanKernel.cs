@@ -184,7 +184,11 @@ namespace Rivulet.Vulkan
                 Info = info;
                 Id = id;
                 Kind = UniformValue.KindOf(info.Type);
+                Bytes = TypeLayout.ScalarCount(info.Type) * 4;
             }
+
+            /// <summary>Bytes the uniform occupies in the block (computed once: parsing the type name allocates).</summary>
+            public int Bytes { get; }
 
             public UniformInfo Info { get; }
 

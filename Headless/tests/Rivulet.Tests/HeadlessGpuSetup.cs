@@ -16,6 +16,7 @@ public sealed class HeadlessGpuSetup
     public void InstallVulkanHost()
     {
         TestGpu.CreateDevice = () => new VulkanGpuDevice(TestOptions);
+        TestGpu.CreatePhysicsDevice = () => new VulkanGpuDevice(VulkanOptions.FromEnvironment(new VulkanOptions { DebugCounters = true }));
         TestGpu.ReadCounters = device =>
         {
             var vulkan = (VulkanGpuDevice)device;

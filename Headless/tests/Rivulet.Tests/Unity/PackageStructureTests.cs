@@ -35,6 +35,18 @@ namespace Rivulet.Tests.Unity
             Assert.That(AssetReferences.Problems(AssetRoots, AssetRoots), Is.Empty);
         }
 
+        /// <summary>Builds include only shaders something references: the Fluid Shaders asset must list every kernel file.</summary>
+        [Test]
+        public void TheShaderLibraryAssetListsEveryComputeShader()
+        {
+            string library = File.ReadAllText(Path.Combine(Paths.PackageRoot, "Prefabs", "Fluid Shaders.asset"));
+            string[] kernels = Directory.GetFiles(Path.Combine(Paths.PackageRoot, "Shaders"), "*.compute", SearchOption.AllDirectories);
+            Assert.That(kernels, Is.Not.Empty);
+            var missing = kernels.Where(k => !library.Contains(MetaFiles.Guid(k + ".meta")))
+                .Select(k => Path.GetRelativePath(Paths.PackageRoot, k));
+            Assert.That(missing, Is.Empty, "compute shaders missing from Prefabs/Fluid Shaders.asset");
+        }
+
         /// <summary>The checks themselves, on a package made broken on purpose in a temporary folder.</summary>
         [Test]
         public void TheChecksFindBrokenMetaFilesAndReferences()
@@ -50,12 +62,15 @@ namespace Rivulet.Tests.Unity
                 File.WriteAllText(Path.Combine(root, "Runtime", "Gone.cs.meta"), "fileFormatVersion: 2\nguid: 22222222222222222222222222222222\nMonoImporter:\n");
                 File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset"), "--- !u!114 &11400000\nMonoBehaviour:\n  m_Script: {fileID: 11500000, guid: 33333333333333333333333333333333, type: 3}\n");
                 File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset.meta"), "fileFormatVersion: 2\nguid: 4444444444444444444444444444444G\nNativeFormatImporter:\n");
+                Directory.CreateDirectory(Path.Combine(root, "Runtime", "Empty"));
+                File.WriteAllText(Path.Combine(root, "Runtime", "Empty.meta"), "fileFormatVersion: 2\nguid: 55555555555555555555555555555555\nfolderAsset: yes\nDefaultImporter:\n");
 
                 var meta = MetaFiles.Problems(new[] { root });
                 Assert.That(meta, Has.Some.Contains("B.cs: no .meta file"));
                 Assert.That(meta, Has.Some.Contains("is also used by"));
                 Assert.That(meta, Has.Some.Contains("orphan .meta"));
                 Assert.That(meta, Has.Some.Contains("32 lowercase hexadecimal"));
+                Assert.That(meta, Has.Some.Contains("Empty: empty folder"));
                 Assert.That(AssetReferences.Problems(new[] { root }, new[] { root }), Has.Some.Contains("GUID 33333333333333333333333333333333 does not resolve"));
             }
             finally

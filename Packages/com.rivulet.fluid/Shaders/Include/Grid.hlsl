@@ -47,21 +47,42 @@ uint RvCellOf(float3 position)
     return RvCellIndex(RvCellCoordinates(position));
 }
 
-// The neighbouring cell at offset, or -1 when it lies past a non-periodic edge.
-int RvNeighbourCell(int3 cell, int3 offset)
+// The 3 x 3 x 3 block of cells around a position's cell (cells are at least h, so every neighbour within h
+// lies in it), as per-axis coordinate ranges: clamped at non-periodic edges, running one past the grid on
+// periodic axes (RvWrappedCellIndex folds those back; periodic axes have at least 3 cells, so no cell repeats).
+struct RvCellBlock
 {
-    int3 c = cell + offset;
-    uint3 dims = uint3(_GridDimX, _GridDimY, _GridDimZ);
-    [unroll] for (uint axis = 0u; axis < 3u; axis++)
-    {
-        bool periodic = (_GridPeriodic & (1u << axis)) != 0u;
-        if (periodic)
-            c[axis] = (c[axis] + (int)dims[axis]) % (int)dims[axis];
-        else if (c[axis] < 0 || c[axis] >= (int)dims[axis])
-            return -1;
-    }
-    return (int)RvCellIndex(c);
+    int3 first;
+    int3 last;
+};
+
+RvCellBlock RvCellBlockAround(float3 position)
+{
+    int3 cell = RvCellCoordinates(position);
+    int3 last = int3(_GridDimX, _GridDimY, _GridDimZ) - 1;
+    bool3 periodic = bool3((_GridPeriodic & 1u) != 0u, (_GridPeriodic & 2u) != 0u, (_GridPeriodic & 4u) != 0u);
+    RvCellBlock block;
+    block.first = periodic ? cell - 1 : max(cell - 1, 0);
+    block.last = periodic ? cell + 1 : min(cell + 1, last);
+    return block;
 }
+
+uint RvWrappedCellIndex(int3 c)
+{
+    int3 dims = int3(_GridDimX, _GridDimY, _GridDimZ);
+    c += (c < 0) ? dims : int3(0, 0, 0);
+    c -= (c >= dims) ? dims : int3(0, 0, 0);
+    return RvCellIndex(c);
+}
+
+// for every cell index `cell` of the block around `position`: RV_FOR_EACH_CELL_AROUND(position, cell) { ... }
+// (`continue` in the body moves on to the next cell). The innermost one-trip loop only declares `cell`.
+#define RV_FOR_EACH_CELL_AROUND(position, cell) \
+    RvCellBlock rvBlock_ = RvCellBlockAround(position); \
+    for (int rvZ_ = rvBlock_.first.z; rvZ_ <= rvBlock_.last.z; rvZ_++) \
+    for (int rvY_ = rvBlock_.first.y; rvY_ <= rvBlock_.last.y; rvY_++) \
+    for (int rvX_ = rvBlock_.first.x; rvX_ <= rvBlock_.last.x; rvX_++) \
+    for (uint cell = RvWrappedCellIndex(int3(rvX_, rvY_, rvZ_)), rvOnce_ = 1u; rvOnce_ != 0u; rvOnce_ = 0u)
 
 // x_i - x_j, folded to the nearest periodic image on wrapping axes.
 float3 RvSeparation(float3 a, float3 b)

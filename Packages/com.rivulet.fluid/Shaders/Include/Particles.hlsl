@@ -16,9 +16,13 @@ struct FluidParticle
 struct BoundaryParticle
 {
     float3 position;
-    float psi;        // Akinci et al. 2012 boundary mass: rho0 / sum_k W_bk
+    float psi;          // Akinci et al. 2012 boundary mass (BoundaryVolumes.cs)
     float3 velocity;
-    uint obstacle;    // obstacle index, or RV_NO_OBSTACLE for the container walls
+    uint obstacle;      // obstacle index, or RV_NO_OBSTACLE for the container walls
+    float baseDensity;  // sum_k psi_k W_bk over its own boundary (fixed)
+    float density;      // baseDensity + sum_j m W_bj over the fluid (BoundaryDensity.compute)
+    float padding0;
+    float padding1;
 };
 
 struct SortPair

@@ -25,8 +25,10 @@ namespace Rivulet.Core.Gpu
     }
 
     /// <summary>
-    /// One boundary particle (walls, obstacle surfaces): position, Akinci et al. (2012) boundary mass
-    /// psi_b = rho0 / sum_k W_bk, velocity (of the obstacle it belongs to) and the obstacle index.
+    /// One boundary particle (walls, obstacle surfaces): position, Akinci et al. (2012) boundary mass psi_b,
+    /// velocity (of the obstacle it belongs to), the obstacle index, and its summation density: the part from its
+    /// own boundary (fixed) plus the part from the fluid, recomputed at every force evaluation. Boundary particles
+    /// are immobile fluid with that density and its Tait pressure.
     /// </summary>
     [StructLayout(LayoutKind.Sequential)]
     public struct BoundaryParticle
@@ -38,8 +40,17 @@ namespace Rivulet.Core.Gpu
         /// <summary>Obstacle index, or <see cref="NoObstacle"/> for the container walls.</summary>
         public uint Obstacle;
 
+        /// <summary>sum_k psi_k W_bk over its own boundary's particles (itself included); set when the boundary is made.</summary>
+        public float BaseDensity;
+
+        /// <summary>BaseDensity plus sum_j m W_bj over the fluid, written by BoundaryDensity.compute.</summary>
+        public float Density;
+
+        public float Padding0;
+        public float Padding1;
+
         public const uint NoObstacle = 0xFFFFFFFFu;
-        public const int Stride = 32;
+        public const int Stride = 48;
     }
 
     /// <summary>A (key, value) pair for sorting: cell index and particle index.</summary>

@@ -17,6 +17,7 @@ namespace Rivulet.Core.Obstacles
         readonly ObstacleRecord[] records;
         readonly List<Vector3>[] samples;
         readonly float[][] volumes;
+        readonly float[][] baseDensities;
         readonly bool[] used;
         readonly BoundaryParticle[] packed;
         readonly float spacing;
@@ -33,6 +34,7 @@ namespace Rivulet.Core.Obstacles
             records = new ObstacleRecord[Math.Max(1, capacity)];
             samples = new List<Vector3>[Math.Max(1, capacity)];
             volumes = new float[Math.Max(1, capacity)][];
+            baseDensities = new float[Math.Max(1, capacity)][];
             used = new bool[Math.Max(1, capacity)];
             packed = new BoundaryParticle[Math.Max(1, sampleCapacity)];
         }
@@ -75,7 +77,8 @@ namespace Rivulet.Core.Obstacles
 
             used[slot] = true;
             samples[slot] = points;
-            volumes[slot] = BoundaryVolumes.Compute(points, kernel, restDensity);
+            volumes[slot] = BoundaryVolumes.Compute(points, kernel, restDensity, spacing);
+            baseDensities[slot] = BoundaryVolumes.BaseDensities(points, volumes[slot], kernel);
             records[slot] = new ObstacleRecord { Shape = (uint)description.Shape, Extents = extents, Friction = description.Friction };
             SetPose(slot, pose);
             Repack();
@@ -145,7 +148,14 @@ namespace Rivulet.Core.Obstacles
                 records[slot].FirstSample = (uint)count;
                 records[slot].SampleCount = (uint)samples[slot].Count;
                 for (int k = 0; k < samples[slot].Count; k++)
-                    packed[count++] = new BoundaryParticle { Position = samples[slot][k], Psi = volumes[slot][k], Obstacle = (uint)slot };
+                    packed[count++] = new BoundaryParticle
+                    {
+                        Position = samples[slot][k],
+                        Psi = volumes[slot][k],
+                        Obstacle = (uint)slot,
+                        BaseDensity = baseDensities[slot][k],
+                        Density = baseDensities[slot][k],
+                    };
             }
             SampleCount = count;
             RecordsDirty = true;

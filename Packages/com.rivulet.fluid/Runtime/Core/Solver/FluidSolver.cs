@@ -29,8 +29,8 @@ namespace Rivulet.Core.Solver
         readonly ObstacleSet obstacles;
         readonly SphUniforms sph;
         readonly IGpuBuffer accelerations, boundary, boundarySource, obstacleSamples, obstacleRecords, obstacleForces, sampleForces, statistics;
-        readonly IComputeProgram density, forces, integrate, obstaclesProgram, diagnostics, sources;
-        readonly int densityKernel, forcesKernel, halfStepKernel, fullStepKernel, placeKernel, gatherKernel, sumKernel, statisticsKernel, impulseKernel, waveKernel;
+        readonly IComputeProgram density, boundaryDensity, forces, integrate, obstaclesProgram, diagnostics, sources;
+        readonly int densityKernel, boundaryDensityKernel, forcesKernel, halfStepKernel, fullStepKernel, placeKernel, gatherKernel, sumKernel, statisticsKernel, impulseKernel, waveKernel;
         readonly uint[] statisticsReadback = new uint[SolverStatistics.Slots];
         readonly uint[] statisticsZeros = new uint[SolverStatistics.Slots];
         readonly Ids ids;
@@ -40,6 +40,8 @@ namespace Rivulet.Core.Solver
         FluidParameters parameters;
         float speedOfSound;
         readonly float fluidHeight;
+        readonly float viscousCorrection;
+        readonly float pressureCorrection;
         bool warnedTimeStep, warnedCap;
         bool impulsePending, wavePending;
         Vector4 impulseCenter;
@@ -65,6 +67,9 @@ namespace Rivulet.Core.Solver
             ParticleCount = scene.FluidPositions.Count;
             Container = scene.Container;
             kernel = new SmoothingKernel(parameters.SupportRadius);
+            float restSpacing = kernel.RestSpacing(parameters.Spacing);
+            viscousCorrection = kernel.ViscousLaplacianCorrection(restSpacing);
+            pressureCorrection = kernel.PressureGradientCorrection(parameters.Spacing, restSpacing);
             fluidHeight = scene.FluidHeight > 0 ? scene.FluidHeight : MeasureHeight(scene.FluidPositions, parameters.Spacing);
             speedOfSound = ResolveSpeedOfSound(parameters, fluidHeight);
             NeighbourCapacity = scene.NeighbourCapacity > 0 ? scene.NeighbourCapacity : NeighbourSearch.CapacityFor(parameters.SupportRadius, parameters.Spacing);
@@ -74,7 +79,14 @@ namespace Rivulet.Core.Solver
             List<Vector3> walls = ContainerBoundary.Sample(scene.Container, parameters.Spacing, layers, parameters.PeriodicX, parameters.PeriodicY, parameters.PeriodicZ);
             StaticBoundaryCount = walls.Count;
             MaxObstacleSamples = Math.Max(0, scene.MaxObstacleSamples);
-            layout = new GridLayout(outer, parameters.SupportRadius, parameters.PeriodicX, parameters.PeriodicY, parameters.PeriodicZ);
+            try
+            {
+                layout = new GridLayout(outer, parameters.SupportRadius, parameters.PeriodicX, parameters.PeriodicY, parameters.PeriodicZ);
+            }
+            catch (ArgumentException e)
+            {
+                throw new FluidConfigurationException(new[] { e.Message });
+            }
 
             if (ParticleCount > DispatchSize.MaxGroups * (long)DispatchSize.ThreadsPerGroup)
                 throw new FluidConfigurationException(new[] { $"{ParticleCount} particles exceed one dispatch ({DispatchSize.MaxGroups * DispatchSize.ThreadsPerGroup}); use fewer or larger particles." });
@@ -102,6 +114,7 @@ namespace Rivulet.Core.Solver
                 obstacles = new ObstacleSet(Math.Max(0, scene.MaxObstacles), MaxObstacleSamples, parameters.Spacing, kernel, parameters.RestDensity);
 
                 density = gpu.LoadComputeProgram("Density");
+                boundaryDensity = gpu.LoadComputeProgram("BoundaryDensity");
                 forces = gpu.LoadComputeProgram("Forces");
                 integrate = gpu.LoadComputeProgram("Integrate");
                 obstaclesProgram = gpu.LoadComputeProgram("Obstacles");
@@ -110,6 +123,7 @@ namespace Rivulet.Core.Solver
                 density.SetKeyword("RIVULET_NEIGHBOUR_CACHE", scene.NeighbourCache);
                 forces.SetKeyword("RIVULET_NEIGHBOUR_CACHE", scene.NeighbourCache);
                 densityKernel = density.FindKernel("ComputeDensity");
+                boundaryDensityKernel = boundaryDensity.FindKernel("ComputeBoundaryDensity");
                 forcesKernel = forces.FindKernel("ComputeForces");
                 halfStepKernel = integrate.FindKernel("HalfStep");
                 fullStepKernel = integrate.FindKernel("FullStep");
@@ -119,7 +133,7 @@ namespace Rivulet.Core.Solver
                 statisticsKernel = diagnostics.FindKernel("CollectStatistics");
                 impulseKernel = sources.FindKernel("ApplyImpulse");
                 waveKernel = sources.FindKernel("ApplyWave");
-                foreach (IComputeProgram program in new[] { density, forces, integrate, obstaclesProgram })
+                foreach (IComputeProgram program in new[] { density, boundaryDensity, forces, integrate, obstaclesProgram })
                     GridUniforms.Apply(program, gpu, layout);
                 substepMarker = gpu.CreateMarker("Substep");
                 hashMarker = gpu.CreateMarker("GridHash");
@@ -160,7 +174,7 @@ namespace Rivulet.Core.Solver
         public float SpeedLimit => parameters.SpeedLimitFraction * speedOfSound;
 
         /// <summary>The CFL, viscous and body-force limit on the substep, for the current parameters.</summary>
-        public float TimeStepLimit => Solver.TimeStepLimit.Compute(parameters, speedOfSound, SpeedLimit);
+        public float TimeStepLimit => Solver.TimeStepLimit.Compute(parameters, speedOfSound, SpeedLimit, viscousCorrection);
 
         /// <summary>A copy of the parameters in use.</summary>
         public FluidParameters Parameters => parameters.Clone();
@@ -400,6 +414,13 @@ namespace Rivulet.Core.Solver
             density.SetBuffer(densityKernel, ids.Neighbours, neighbours.Lists);
             density.SetBuffer(densityKernel, ids.Boundary, boundary);
             density.Dispatch(densityKernel, groups, 1, 1);
+            if (boundaryCount > 0)
+            {
+                boundaryDensity.SetBuffer(boundaryDensityKernel, ids.Particles, state);
+                boundaryDensity.SetBuffer(boundaryDensityKernel, ids.CellTable, grid.CellTable);
+                boundaryDensity.SetBuffer(boundaryDensityKernel, ids.Boundary, boundary);
+                boundaryDensity.Dispatch(boundaryDensityKernel, DispatchSize.GroupsFor(boundaryCount, DispatchSize.ThreadsPerGroup), 1, 1);
+            }
             forces.SetBuffer(forcesKernel, ids.Particles, state);
             forces.SetBuffer(forcesKernel, ids.Neighbours, neighbours.Lists);
             forces.SetBuffer(forcesKernel, ids.Boundary, boundary);
@@ -434,7 +455,9 @@ namespace Rivulet.Core.Solver
         void SetStepUniforms(float dt, int boundaryCount)
         {
             integrate.SetFloat(ids.TimeStep, dt);
+            integrate.SetFloat(ids.DampingFactor, MathF.Exp(-parameters.Damping * dt));
             density.SetInt(ids.BoundaryCount, boundaryCount);
+            boundaryDensity.SetInt(ids.BoundaryCount, boundaryCount);
             forces.SetInt(ids.BoundaryCount, boundaryCount);
             int activeObstacles = obstacles.ActiveCount;
             integrate.SetInt(ids.ObstacleCount, activeObstacles);
@@ -446,22 +469,25 @@ namespace Rivulet.Core.Solver
         void ApplyParameters()
         {
             float c = speedOfSound;
-            foreach (IComputeProgram program in new[] { density, forces, obstaclesProgram })
+            foreach (IComputeProgram program in new[] { density, boundaryDensity, forces, obstaclesProgram })
                 sph.Apply(program, kernel, parameters, c);
-            foreach (IComputeProgram program in new[] { density, forces, integrate, obstaclesProgram, diagnostics })
+            foreach (IComputeProgram program in new[] { density, boundaryDensity, forces, integrate, obstaclesProgram, diagnostics })
                 program.SetInt(ids.ParticleCount, ParticleCount);
             density.SetInt(ids.NeighbourCapacity, NeighbourCapacity);
             forces.SetInt(ids.NeighbourCapacity, NeighbourCapacity);
             diagnostics.SetInt(ids.NeighbourCapacity, NeighbourCapacity);
 
             float boundaryFriction = 1f - parameters.WallSlip;
-            forces.SetFloat(ids.Viscosity, parameters.Viscosity);
+            float viscosityCoefficient = 10f * viscousCorrection * parameters.Viscosity;
+            forces.SetFloat(ids.Viscosity, viscosityCoefficient);
             forces.SetFloat(ids.ArtificialViscosity, parameters.ArtificialViscosity);
             forces.SetFloat(ids.SpeedOfSound, c);
             forces.SetFloat(ids.SurfaceTension, parameters.SurfaceTension);
             forces.SetFloat(ids.BoundaryFriction, boundaryFriction);
+            forces.SetFloat(ids.PressureGradientScale, pressureCorrection);
+            obstaclesProgram.SetFloat(ids.PressureGradientScale, pressureCorrection);
             forces.SetVector(ids.BodyAcceleration, new Vector4(parameters.Gravity + parameters.ExternalAcceleration, 0f));
-            obstaclesProgram.SetFloat(ids.Viscosity, parameters.Viscosity);
+            obstaclesProgram.SetFloat(ids.Viscosity, viscosityCoefficient);
             obstaclesProgram.SetFloat(ids.ArtificialViscosity, parameters.ArtificialViscosity);
             obstaclesProgram.SetFloat(ids.SpeedOfSound, c);
             obstaclesProgram.SetFloat(ids.BoundaryFriction, 1f);
@@ -471,13 +497,20 @@ namespace Rivulet.Core.Solver
             obstaclesProgram.SetInt(ids.ObstacleCount, 1);
 
             integrate.SetFloat(ids.SpeedLimit, SpeedLimit);
-            integrate.SetFloat(ids.ParticleRadius, parameters.ParticleRadius);
+            // The contact safety net acts only on penetration: the pressure of the boundary particles keeps the fluid
+            // half a spacing off surfaces, and forces that act through it are the ones obstacles report.
+            integrate.SetFloat(ids.ParticleRadius, 0.1f * parameters.ParticleRadius);
             integrate.SetFloat(ids.WallSlip, parameters.WallSlip);
-            integrate.SetVector(ids.ContainerMin, new Vector4(Container.Min, 0f));
-            integrate.SetVector(ids.ContainerMax, new Vector4(Container.Max, 0f));
+            foreach (IComputeProgram program in new[] { integrate, forces })
+            {
+                program.SetVector(ids.ContainerMin, new Vector4(Container.Min, 0f));
+                program.SetVector(ids.ContainerMax, new Vector4(Container.Max, 0f));
+            }
             integrate.SetInt(ids.ObstacleCount, 0);
             integrate.SetFloat(ids.TimeStep, TimeStepLimit);
+            integrate.SetFloat(ids.DampingFactor, 1f);
             density.SetInt(ids.BoundaryCount, StaticBoundaryCount);
+            boundaryDensity.SetInt(ids.BoundaryCount, StaticBoundaryCount);
             forces.SetInt(ids.BoundaryCount, StaticBoundaryCount);
         }
 
@@ -509,9 +542,13 @@ namespace Rivulet.Core.Solver
             if (walls.Count == 0)
                 return;
             float psi = BoundaryVolumes.ForLatticeWall(kernel, parameters.Spacing, parameters.RestDensity);
+            var psis = new float[walls.Count];
+            for (int i = 0; i < psis.Length; i++)
+                psis[i] = psi;
+            float[] baseDensity = BoundaryVolumes.BaseDensities(walls, psis, kernel);
             var particles = new BoundaryParticle[walls.Count];
             for (int i = 0; i < walls.Count; i++)
-                particles[i] = new BoundaryParticle { Position = walls[i], Psi = psi, Obstacle = BoundaryParticle.NoObstacle };
+                particles[i] = new BoundaryParticle { Position = walls[i], Psi = psi, Obstacle = BoundaryParticle.NoObstacle, BaseDensity = baseDensity[i], Density = baseDensity[i] };
             boundarySource.SetData(particles, 0, 0, particles.Length);
             grid.SortBoundary(boundarySource, particles.Length, boundary, 0, GridHash.StaticBoundarySet);
         }
@@ -615,9 +652,9 @@ namespace Rivulet.Core.Solver
         sealed class Ids
         {
             public readonly int Particles, NextParticles, Neighbours, Boundary, BoundarySource, Accelerations, CellTable, Obstacles, ObstacleSamples,
-                SampleForces, SampleForcesIn, ObstacleForcesOut, Statistics, ParticleCount, BoundaryCount, NeighbourCapacity, TimeStep, SpeedLimit,
+                SampleForces, SampleForcesIn, ObstacleForcesOut, Statistics, ParticleCount, BoundaryCount, NeighbourCapacity, TimeStep, DampingFactor, SpeedLimit,
                 ParticleRadius, WallSlip, ContainerMin, ContainerMax, ObstacleCount, SampleCount, DynamicOffset, Viscosity, ArtificialViscosity,
-                SpeedOfSound, SurfaceTension, BoundaryFriction, BodyAcceleration, ImpulseCenter, ImpulseSpeed, WaveMin, WaveMax, WaveVelocity;
+                SpeedOfSound, SurfaceTension, BoundaryFriction, PressureGradientScale, BodyAcceleration, ImpulseCenter, ImpulseSpeed, WaveMin, WaveMax, WaveVelocity;
 
             public Ids(IGpuDevice gpu)
             {
@@ -638,19 +675,21 @@ namespace Rivulet.Core.Solver
                 BoundaryCount = gpu.PropertyToId("_BoundaryCount");
                 NeighbourCapacity = gpu.PropertyToId("_NeighbourCapacity");
                 TimeStep = gpu.PropertyToId("_TimeStep");
+                DampingFactor = gpu.PropertyToId("_DampingFactor");
                 SpeedLimit = gpu.PropertyToId("_SpeedLimit");
-                ParticleRadius = gpu.PropertyToId("_ParticleRadius");
+                ParticleRadius = gpu.PropertyToId("_ContactDistance");
                 WallSlip = gpu.PropertyToId("_WallSlip");
                 ContainerMin = gpu.PropertyToId("_ContainerMin");
                 ContainerMax = gpu.PropertyToId("_ContainerMax");
                 ObstacleCount = gpu.PropertyToId("_ObstacleCount");
                 SampleCount = gpu.PropertyToId("_SampleCount");
                 DynamicOffset = gpu.PropertyToId("_DynamicOffset");
-                Viscosity = gpu.PropertyToId("_Viscosity");
+                Viscosity = gpu.PropertyToId("_ViscosityCoefficient");
                 ArtificialViscosity = gpu.PropertyToId("_ArtificialViscosity");
                 SpeedOfSound = gpu.PropertyToId("_SpeedOfSound");
                 SurfaceTension = gpu.PropertyToId("_SurfaceTension");
                 BoundaryFriction = gpu.PropertyToId("_BoundaryFriction");
+                PressureGradientScale = gpu.PropertyToId("_PressureGradientScale");
                 BodyAcceleration = gpu.PropertyToId("_BodyAcceleration");
                 ImpulseCenter = gpu.PropertyToId("_ImpulseCenter");
                 ImpulseSpeed = gpu.PropertyToId("_ImpulseSpeed");

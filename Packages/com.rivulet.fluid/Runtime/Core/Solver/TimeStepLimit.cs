@@ -5,21 +5,25 @@ namespace Rivulet.Core.Solver
 {
     /// <summary>
     /// The largest stable substep of weakly compressible SPH: the smallest of the acoustic CFL condition
-    /// dt &lt;= C h / (c + v_max) (Monaghan 1992), the viscous diffusion limit dt &lt;= 0.125 h^2 / nu
-    /// (Morris et al. 1997) and the body-force limit dt &lt;= 0.25 sqrt(h / |a|). v_max is the solver's speed
-    /// limit, which integration enforces, so the bound holds without reading velocities back.
+    /// dt &lt;= C h / (c + v_max) with h the support radius (Monaghan 1992), the viscous diffusion limit
+    /// dt &lt;= 0.125 l^2 / nu and the body-force limit dt &lt;= 0.25 sqrt(l / |a|) (Morris et al. 1997), where l is
+    /// the smoothing length those conditions are written for, half the support radius (one particle spacing):
+    /// with the support radius there, the Poiseuille test's viscous modes grow instead of decaying.
+    /// v_max is the solver's speed limit, which integration enforces, so the bound holds without readbacks.
     /// </summary>
     public static class TimeStepLimit
     {
-        public static float Compute(FluidParameters parameters, float speedOfSound, float speedLimit)
+        /// <param name="viscousCorrection">The lattice renormalisation the viscosity operator is multiplied by (it speeds diffusion up as much).</param>
+        public static float Compute(FluidParameters parameters, float speedOfSound, float speedLimit, float viscousCorrection = 1f)
         {
             float h = parameters.SupportRadius;
+            float smoothingLength = 0.5f * h;
             float dt = parameters.CflNumber * h / (speedOfSound + speedLimit);
             if (parameters.Viscosity > 0f)
-                dt = MathF.Min(dt, 0.125f * h * h / parameters.Viscosity);
+                dt = MathF.Min(dt, 0.125f * smoothingLength * smoothingLength / (parameters.Viscosity * viscousCorrection));
             float body = (parameters.Gravity + parameters.ExternalAcceleration).Length();
             if (body > 0f)
-                dt = MathF.Min(dt, 0.25f * MathF.Sqrt(h / body));
+                dt = MathF.Min(dt, 0.25f * MathF.Sqrt(smoothingLength / body));
             return dt;
         }
     }

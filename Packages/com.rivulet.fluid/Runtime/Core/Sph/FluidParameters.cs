@@ -29,8 +29,17 @@ namespace Rivulet.Core.Sph
         /// <summary>Kinematic viscosity nu (m^2/s) of the finite-difference Laplacian term; water is 1e-6.</summary>
         public float Viscosity { get; set; } = 1e-6f;
 
-        /// <summary>Monaghan artificial viscosity alpha (dimensionless, 0 disables); damps noise in weakly compressible flows.</summary>
-        public float ArtificialViscosity { get; set; } = 0.05f;
+        /// <summary>
+        /// Monaghan artificial viscosity alpha (dimensionless, 0 disables). It damps the particle-scale noise of
+        /// weakly compressible SPH; with fewer than 0.05 a tank at rest never settles (measured on the hydrostatic test).
+        /// </summary>
+        public float ArtificialViscosity { get; set; } = 0.1f;
+
+        /// <summary>
+        /// Velocity damping k (1/s): every substep multiplies velocities by exp(-k dt). 0 (default) is physical;
+        /// a few per second settles a freshly placed fluid quickly (relaxation), and games may keep some for calm water.
+        /// </summary>
+        public float Damping { get; set; }
 
         /// <summary>Cohesion coefficient k of F_i = -k sum_j m_j (x_i - x_j) W_ij (Becker and Teschner 2007); 0 disables.</summary>
         public float SurfaceTension { get; set; }
@@ -40,8 +49,13 @@ namespace Rivulet.Core.Sph
         /// <summary>A uniform acceleration added to gravity (m/s^2), for game effects (wind, shaking).</summary>
         public Vector3 ExternalAcceleration { get; set; }
 
-        /// <summary>Courant number: dt <= Cfl h / (c + v_max). Default 0.4.</summary>
-        public float CflNumber { get; set; } = 0.4f;
+        /// <summary>
+        /// Courant number: dt = Cfl h / (c + v_max), h the support radius. 0.4 is the acoustic limit; the
+        /// predictor-corrector (midpoint) integrator slightly amplifies the fastest pressure oscillations at every
+        /// step, so the default 0.2 keeps a margin: at 0.4 a settled tank starts to shiver again after some thousands
+        /// of steps, at 0.2 it stays at rest.
+        /// </summary>
+        public float CflNumber { get; set; } = 0.2f;
 
         /// <summary>A fixed substep (s); 0 (default) uses the CFL limit. Values above the limit are clamped with a warning.</summary>
         public float TimeStep { get; set; }
@@ -89,12 +103,14 @@ namespace Rivulet.Core.Sph
                 problems.Add($"Viscosity must be a non-negative kinematic viscosity in m^2/s (got {Viscosity}).");
             if (!(ArtificialViscosity >= 0f && ArtificialViscosity <= 1f))
                 problems.Add($"ArtificialViscosity must be between 0 and 1 (got {ArtificialViscosity}).");
+            if (!(Damping >= 0f) || float.IsInfinity(Damping))
+                problems.Add($"Damping must be 0 (off) or a positive rate in 1/s (got {Damping}).");
             if (!(SurfaceTension >= 0f) || float.IsInfinity(SurfaceTension))
                 problems.Add($"SurfaceTension must be 0 (off) or positive (got {SurfaceTension}).");
             if (!IsFinite(Gravity) || !IsFinite(ExternalAcceleration))
                 problems.Add("Gravity and ExternalAcceleration must be finite vectors.");
-            if (!(CflNumber > 0f && CflNumber <= 0.5f))
-                problems.Add($"CflNumber must be in (0, 0.5] (got {CflNumber}); 0.4 is the default.");
+            if (!(CflNumber > 0f && CflNumber <= 0.4f))
+                problems.Add($"CflNumber must be in (0, 0.4] (got {CflNumber}): 0.4 is the acoustic stability limit, 0.2 the default.");
             if (!(TimeStep >= 0f) || float.IsInfinity(TimeStep))
                 problems.Add($"TimeStep must be 0 (CFL limit) or a positive time in seconds (got {TimeStep}).");
             if (MaxSubstepsPerFrame < 1 || MaxSubstepsPerFrame > 256)

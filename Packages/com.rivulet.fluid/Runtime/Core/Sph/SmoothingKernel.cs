@@ -76,7 +76,69 @@ namespace Rivulet.Core.Sph
         /// The lattice spacing at which particles of mass rho0 spacing^3 sum to exactly rho0: the spacing a fluid at
         /// rest settles to. Scenes place particles at it so they start at rest density; the mass is not changed.
         /// </summary>
-        public float RestSpacing(float spacing) => spacing * MathF.Cbrt(spacing * spacing * spacing * LatticeSum(spacing));
+        public float RestSpacing(float spacing)
+        {
+            // Fixed point of s' = s' cbrt(rho(s') / rho0), rho(s') = rho0 spacing^3 LatticeSum(s'): the sum is not
+            // exactly proportional to 1/s'^3, so one step lands 0.05% off; a few converge to float precision.
+            float mass = spacing * spacing * spacing;
+            float rest = spacing;
+            for (int i = 0; i < 8; i++)
+                rest *= MathF.Cbrt(mass * LatticeSum(rest));
+            return rest;
+        }
+
+        /// <summary>
+        /// The factor that makes the finite-difference viscosity operator
+        /// 2(d+2) sum_j V_j ((v_i - v_j).(x_i - x_j) / (|x_ij|^2 + 0.01 h^2)) grad W_ij (Morris et al. 1997 /
+        /// Monaghan 2005) exact on a rest lattice of the given spacing. The 2(d+2) comes from the continuous
+        /// integral; with a support of two spacings the lattice sum recovers only about 65% of the Laplacian (the
+        /// Poiseuille test then runs 66% too fast), so the sum is renormalised on the lattice: for u = (y^2, 0, 0)
+        /// it must return d2u/dy2 = 2.
+        /// </summary>
+        public float ViscousLaplacianCorrection(float spacing)
+        {
+            if (!(spacing > 0f))
+                throw new ArgumentOutOfRangeException(nameof(spacing), spacing, "Spacing must be positive.");
+            int reach = (int)MathF.Ceiling(H / spacing);
+            double volume = (double)spacing * spacing * spacing;
+            double estimate = 0;
+            for (int x = -reach; x <= reach; x++)
+                for (int y = -reach; y <= reach; y++)
+                    for (int z = -reach; z <= reach; z++)
+                    {
+                        // Particle i at the origin, j at spacing * (x, y, z): x_ij = -x_j, v_ij = (0 - y_j^2, 0, 0).
+                        var rij = new Vector3(-x, -y, -z) * spacing;
+                        float ySq = y * spacing * y * spacing;
+                        Vector3 gradient = SpikyGradient(rij);
+                        if (gradient == Vector3.Zero)
+                            continue;
+                        double approach = -ySq * rij.X / (rij.LengthSquared() + 0.01 * HSquared);
+                        estimate += volume * 10.0 * approach * gradient.X;
+                    }
+            return (float)(2.0 / estimate);
+        }
+
+        /// <summary>
+        /// The factor that makes the symmetric pressure-gradient sum exact for a linear pressure field on the rest
+        /// lattice (particle volumes mass / rho0 = <paramref name="massSpacing"/>^3 at <paramref name="latticeSpacing"/>).
+        /// With a support of two spacings the sum under-reads gradients by about 5% on the lattice (and more once the
+        /// particles relax), so a fluid at rest would settle with a pressure slope steeper than rho0 g.
+        /// </summary>
+        public float PressureGradientCorrection(float massSpacing, float latticeSpacing)
+        {
+            int reach = (int)MathF.Ceiling(H / latticeSpacing);
+            double volume = (double)massSpacing * massSpacing * massSpacing;
+            double gain = 0;
+            for (int x = -reach; x <= reach; x++)
+                for (int y = -reach; y <= reach; y++)
+                    for (int z = -reach; z <= reach; z++)
+                    {
+                        // P = y around particle i at the origin: -grad P / rho = -(1/rho0) sum_j V_j (P_i + P_j) / rho0 ... = sum_j V_j y_j dW/dy_i.
+                        var rij = new Vector3(-x, -y, -z) * latticeSpacing;
+                        gain += volume * y * latticeSpacing * SpikyGradient(rij).Y;
+                    }
+            return (float)(1.0 / gain);
+        }
 
         /// <summary>Viscosity Laplacian: 45/(pi h^6) (h - r).</summary>
         public float ViscosityLaplacian(float distance) =>

@@ -16,6 +16,12 @@ namespace Rivulet.Tests
 
         public static Func<IGpuDevice> CreateDevice { get; set; }
 
+        /// <summary>
+        /// The device for long physics runs. The headless suite leaves the validation layer off here by default
+        /// (it multiplies run time; RIVULET_VALIDATION=1 turns it on) but keeps the bounds and loop counters.
+        /// </summary>
+        public static Func<IGpuDevice> CreatePhysicsDevice { get; set; }
+
         /// <summary>Reads and resets the device's diagnostics: (out-of-bounds attempts, max loop trips), or null where the device has none.</summary>
         public static Func<IGpuDevice, (uint OutOfBounds, uint MaxLoopTrips)?> ReadCounters { get; set; }
 
@@ -28,6 +34,8 @@ namespace Rivulet.Tests
                 Assert.Ignore("No GPU device factory was installed for this test environment.");
             return CreateDevice();
         }
+
+        public static IGpuDevice CreateForPhysics() => CreatePhysicsDevice != null ? CreatePhysicsDevice() : Create();
 
         /// <summary>Asserts that nothing went out of bounds, no loop came near lavapipe's cap, and validation stayed silent.</summary>
         public static void AssertHealthy(IGpuDevice device)

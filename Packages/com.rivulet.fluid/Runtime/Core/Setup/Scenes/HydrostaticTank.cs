@@ -13,7 +13,8 @@ namespace Rivulet.Core.Setup.Scenes
     /// </summary>
     public static class HydrostaticTank
     {
-        public static FluidScene Create(float height = 0.5f, int layers = 20, int columnsX = 10, int columnsZ = 10, FluidParameters parameters = null)
+        /// <param name="exclusions">Regions left empty (for obstacles placed in the tank); particle centres inside them are not placed.</param>
+        public static FluidScene Create(float height = 0.5f, int layers = 20, int columnsX = 10, int columnsZ = 10, FluidParameters parameters = null, IReadOnlyList<Bounds> exclusions = null)
         {
             if (height <= 0 || layers < 4 || columnsX < 3 || columnsZ < 3)
                 throw new ArgumentException("A hydrostatic tank needs a positive height, at least 4 layers and 3 columns each way.");
@@ -41,7 +42,11 @@ namespace Rivulet.Core.Setup.Scenes
             for (int k = 0; k < layers; k++)
                 for (int i = 0; i < columnsX; i++)
                     for (int j = 0; j < columnsZ; j++)
-                        positions.Add(new Vector3((i + 0.5f) * rest, layerCenters[k], (j + 0.5f) * rest));
+                    {
+                        var position = new Vector3((i + 0.5f) * rest, layerCenters[k], (j + 0.5f) * rest);
+                        if (exclusions == null || !InsideAny(position, exclusions))
+                            positions.Add(position);
+                    }
 
             // Headroom of a quarter of the column above the surface.
             var container = Bounds.FromMinMax(Vector3.Zero, new Vector3(columnsX * rest, MathF.Max(height, y) * 1.25f, columnsZ * rest));
@@ -54,6 +59,14 @@ namespace Rivulet.Core.Setup.Scenes
                 MaxObstacles = 4,
                 MaxObstacleSamples = 4096,
             };
+        }
+
+        static bool InsideAny(Vector3 p, IReadOnlyList<Bounds> boxes)
+        {
+            foreach (Bounds box in boxes)
+                if (box.Contains(p))
+                    return true;
+            return false;
         }
     }
 }

@@ -1,0 +1,280 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Linq;
+using System.Numerics;
+using System.Text;
+using System.Text.Json;
+using Rivulet.Cli.Output;
+using Rivulet.Cli.Scenes;
+using Rivulet.Core.Analysis;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Setup.Scenes;
+using Rivulet.Core.Solver;
+using Rivulet.Vulkan;
+
+namespace Rivulet.Cli.Run
+{
+    /// <summary>
+    /// `rivulet run &lt;scene&gt;`: simulates a scene with the package's core and kernels and writes frames (PNG), a
+    /// time series (CSV), a summary (JSON), particle snapshots (CSV) and, for the dam break, the front against
+    /// Martin and Moyce (PNG). Outputs are assembled in a temporary folder and moved into place only when complete.
+    /// </summary>
+    public static class RunCommand
+    {
+        public const string SnapshotColumns = "id,x,y,z,vx,vy,vz,density";
+        public const string SeriesColumns = "time,substeps,kinetic_energy,density_error_mean,density_error_max,neighbour_overflow,escaped,front";
+
+        public static int Execute(string[] args, TextWriter output, TextWriter errors)
+        {
+            if (args.Length < 2 || args[1].StartsWith("--", StringComparison.Ordinal))
+                throw new UsageException($"'run' needs a scene: rivulet run <{string.Join("|", RunnerScene.Names)}> [options].");
+            RunnerScene scene = RunnerScene.Create(args[1]);
+            var options = new Options(args, 2);
+            int particles = options.Int("--particles", 0, 1, 2_000_000);
+            double radius = options.Double("--radius", 0, 1e-4, 1);
+            if (particles > 0 && radius > 0)
+                throw new UsageException("give --particles or --radius, not both.");
+            if (particles == 0 && radius == 0)
+                particles = scene.DefaultParticles;
+            double seconds = options.Double("--seconds", scene.DefaultSeconds, 1e-3, 600);
+            int substeps = options.Int("--substeps", 256, 1, 256);
+            double fps = options.Double("--fps", 30, 1, 240);
+            string device = options.Text("--device", "auto");
+            string outputFolder = Path.GetFullPath(options.Text("--out", Path.Combine("out", scene.Name)));
+            int seed = options.Int("--seed", 0, 0, int.MaxValue);
+            int width = options.Int("--width", 960, 64, 4096), height = options.Int("--height", 540, 64, 4096);
+            double[] snapshotTimes = ParseTimes(options.Text("--snapshots", null), seconds);
+            bool validation = options.Flag("--validation");
+            options.ThrowIfUnused();
+
+            string staging = PrepareOutput(outputFolder);
+            try
+            {
+                var summary = Simulate(scene, particles, (float)radius, seconds, substeps, fps, device, seed, width, height, snapshotTimes, validation, staging, errors);
+                if (Directory.Exists(outputFolder))
+                    Directory.Delete(outputFolder, true);
+                Directory.Move(staging, outputFolder);
+                output.WriteLine($"{scene.Name}: {summary.Particles} particles, {summary.SimulatedSeconds:F3} s simulated in {summary.Substeps} substeps, {summary.WallSeconds:F1} s wall ({summary.SubstepsPerSecond:F0} substeps/s) on {summary.Device}");
+                foreach (string line in summary.Headlines)
+                    output.WriteLine("  " + line);
+                output.WriteLine($"outputs in {outputFolder}: frames/ ({summary.Frames} PNG), series.csv, summary.json, snapshots/{(scene is DamBreakScene ? ", front.png" : "")}");
+                return 0;
+            }
+            catch
+            {
+                if (Directory.Exists(staging))
+                    Directory.Delete(staging, true);
+                throw;
+            }
+        }
+
+        static double[] ParseTimes(string text, double seconds)
+        {
+            if (text == null)
+                return new[] { 0.0, seconds / 2, seconds };
+            var times = new List<double>();
+            foreach (string part in text.Split(',', StringSplitOptions.RemoveEmptyEntries))
+            {
+                if (!double.TryParse(part, NumberStyles.Float, CultureInfo.InvariantCulture, out double t) || t < 0 || t > seconds)
+                    throw new UsageException($"--snapshots takes comma-separated times within 0..{seconds} s (got '{part}').");
+                times.Add(t);
+            }
+            return times.OrderBy(t => t).ToArray();
+        }
+
+        /// <summary>Checks the output folder's parent is writable and makes a fresh staging folder beside it.</summary>
+        static string PrepareOutput(string outputFolder)
+        {
+            string parent = Path.GetDirectoryName(outputFolder) ?? ".";
+            string staging = outputFolder + ".partial-" + Environment.ProcessId;
+            try
+            {
+                Directory.CreateDirectory(parent);
+                Directory.CreateDirectory(Path.Combine(staging, "frames"));
+                Directory.CreateDirectory(Path.Combine(staging, "snapshots"));
+                File.WriteAllText(Path.Combine(staging, ".probe"), "");
+                File.Delete(Path.Combine(staging, ".probe"));
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
+            {
+                throw new UsageException($"cannot write to '{outputFolder}' ({e.Message}); choose a writable folder with --out.");
+            }
+            return staging;
+        }
+
+        sealed class Summary
+        {
+            public string Device;
+            public int Particles;
+            public long Substeps;
+            public double SimulatedSeconds;
+            public double WallSeconds;
+            public double SubstepsPerSecond;
+            public int Frames;
+            public List<string> Headlines = new();
+        }
+
+        static Summary Simulate(RunnerScene scene, int particles, float radius, double seconds, int maxSubsteps, double fps, string device, int seed,
+            int width, int height, double[] snapshotTimes, bool validation, string folder, TextWriter errors)
+        {
+            FluidScene setup = scene.Build(particles, radius);
+            setup.Parameters.MaxSubstepsPerFrame = maxSubsteps;
+            setup.Warning = message => errors.WriteLine("warning: " + message);
+            if (seed != 0)
+                setup.FluidPositions = Jitter(setup.FluidPositions, setup.Parameters.Spacing * 0.02f, seed);
+
+            using var gpu = new VulkanGpuDevice(new VulkanOptions { Device = device, Validation = validation });
+            using var solver = new FluidSolver(gpu, setup);
+            scene.AddObstacles(solver);
+            var state = new FluidParticle[solver.ParticleCount];
+            var boundary = new BoundaryParticle[solver.Boundary.Count];
+            var series = new StringBuilder(SeriesColumns + "\n");
+            float mass = solver.Parameters.ParticleMass, rest = solver.Parameters.RestDensity;
+            var renderer = new FrameRenderer(width, height, setup.Container, scene.ViewDirection);
+            int threshold = 0;
+            var fronts = new List<(double T, double Z)>();
+            float g = solver.Parameters.Gravity.Length();
+            SolverStatistics totals = default;
+            var progress = new Progress(errors, seconds);
+            int frame = 0, nextSnapshot = 0;
+            double frameTime = 1.0 / fps;
+
+            void Record()
+            {
+                solver.ReadParticles(state);
+                SolverStatistics stats = solver.ReadStatistics();
+                totals.NeighbourOverflows += stats.NeighbourOverflows;
+                totals.Escapes += stats.Escapes;
+                totals.Resets += stats.Resets;
+                totals.MaxNeighbours = Math.Max(totals.MaxNeighbours, stats.MaxNeighbours);
+                double kinetic = FlowMeasures.KineticEnergy(state, solver.ParticleCount, mass);
+                double meanError = 0, maxError = 0;
+                for (int i = 0; i < solver.ParticleCount; i++)
+                {
+                    double e = Math.Abs(state[i].Density / rest - 1);
+                    meanError += e;
+                    maxError = Math.Max(maxError, e);
+                }
+                meanError /= solver.ParticleCount;
+                string front = "";
+                if (scene is DamBreakScene)
+                {
+                    if (threshold == 0)
+                    {
+                        int[] counts = FlowMeasures.NeighbourCounts(state, solver.ParticleCount, solver.Grid, solver.Kernel.H);
+                        Array.Sort(counts);
+                        threshold = Math.Max(1, (int)Math.Ceiling(counts[counts.Length / 2] / 4.0));
+                    }
+                    double z = FlowMeasures.Front(state, solver.ParticleCount, solver.Grid, solver.Kernel.H, threshold, setup.Container.Min.X) / DamBreakScene.ColumnWidth;
+                    fronts.Add((DamBreak.DimensionlessTime(solver.SimulatedTime, DamBreakScene.ColumnWidth, g), z));
+                    front = z.ToString("F4", CultureInfo.InvariantCulture);
+                }
+                series.Append(string.Create(CultureInfo.InvariantCulture,
+                    $"{solver.SimulatedTime:F5},{solver.SubstepCount},{kinetic:E5},{meanError:E5},{maxError:E5},{stats.NeighbourOverflows},{stats.Escapes},{front}\n"));
+
+                int obstacleCount = solver.Obstacles.SampleCount;
+                if (obstacleCount > 0)
+                    solver.Boundary.GetData(boundary, 0, 0, solver.StaticBoundaryCount + obstacleCount);
+                byte[] pixels = renderer.Render(state, solver.ParticleCount, boundary.Skip(solver.StaticBoundaryCount).ToArray(), obstacleCount,
+                    solver.Parameters.ParticleRadius, scene.SpeedScale, $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}");
+                PngWriter.Write(Path.Combine(folder, "frames", $"frame_{frame:D4}.png"), renderer.Width, renderer.Height, pixels);
+                while (nextSnapshot < snapshotTimes.Length && solver.SimulatedTime >= snapshotTimes[nextSnapshot] - 1e-9)
+                {
+                    WriteSnapshot(Path.Combine(folder, "snapshots", string.Create(CultureInfo.InvariantCulture, $"snapshot_t{solver.SimulatedTime:F3}.csv")), state, solver.ParticleCount);
+                    nextSnapshot++;
+                }
+                frame++;
+            }
+
+            Record();
+            while (solver.SimulatedTime < seconds - 1e-9)
+            {
+                scene.BeforeFrame(solver, solver.SimulatedTime);
+                float step = (float)Math.Min(frameTime, seconds - solver.SimulatedTime);
+                solver.Advance(step);
+                Record();
+                progress.Update(solver.SimulatedTime, solver.SubstepCount);
+            }
+            progress.Finish();
+
+            var summary = new Summary
+            {
+                Device = gpu.Capabilities.DeviceName,
+                Particles = solver.ParticleCount,
+                Substeps = solver.SubstepCount,
+                SimulatedSeconds = solver.SimulatedTime,
+                WallSeconds = progress.Elapsed.TotalSeconds,
+                Frames = frame,
+            };
+            summary.SubstepsPerSecond = summary.Substeps / Math.Max(1e-9, summary.WallSeconds);
+            var json = new Dictionary<string, object>
+            {
+                ["scene"] = scene.Name,
+                ["device"] = summary.Device,
+                ["particles"] = solver.ParticleCount,
+                ["boundary_particles"] = solver.StaticBoundaryCount + solver.Obstacles.SampleCount,
+                ["particle_radius_m"] = solver.Parameters.ParticleRadius,
+                ["support_radius_m"] = solver.Parameters.SupportRadius,
+                ["speed_of_sound_m_s"] = solver.SpeedOfSound,
+                ["substep_s"] = solver.TimeStepLimit,
+                ["simulated_s"] = solver.SimulatedTime,
+                ["substeps"] = solver.SubstepCount,
+                ["wall_s"] = summary.WallSeconds,
+                ["substeps_per_s"] = summary.SubstepsPerSecond,
+                ["particle_substeps_per_s"] = summary.SubstepsPerSecond * solver.ParticleCount,
+                ["frames"] = frame,
+                ["neighbour_capacity"] = solver.NeighbourCapacity,
+                ["neighbour_overflow_particle_steps"] = totals.NeighbourOverflows,
+                ["max_neighbours"] = totals.MaxNeighbours,
+                ["escaped_particle_steps"] = totals.Escapes,
+                ["nan_resets"] = totals.Resets,
+                ["gpu_buffer_bytes"] = gpu.AllocatedBufferBytes,
+                ["series_columns"] = SeriesColumns,
+                ["snapshot_columns"] = SnapshotColumns,
+                ["seed"] = seed,
+            };
+            summary.Headlines.Add($"neighbour overflow {totals.NeighbourOverflows}, escaped {totals.Escapes}, NaN resets {totals.Resets}, most neighbours {totals.MaxNeighbours}/{solver.NeighbourCapacity}");
+            if (scene is DamBreakScene && fronts.Count > 1)
+            {
+                var points = DamBreak.MartinMoyce.Where(p => p.T <= fronts[^1].T).Select(p =>
+                {
+                    double z = Interpolate(fronts, p.T);
+                    return new Dictionary<string, double> { ["T"] = p.T, ["Z"] = z, ["martin_moyce_Z"] = p.Z, ["relative_error"] = z / p.Z - 1 };
+                }).ToList();
+                json["dam_break_front"] = points;
+                foreach (var p in points)
+                    summary.Headlines.Add(string.Create(CultureInfo.InvariantCulture, $"front at T = {p["T"]:F3}: Z = {p["Z"]:F3} vs Martin & Moyce {p["martin_moyce_Z"]:F3} ({p["relative_error"]:+0.0%;-0.0%})"));
+                byte[] plot = LinePlot.Render(720, 480, "DAM BREAK FRONT", "T = t SQRT(2G/A)", "Z = X/A", fronts, "RIVULET", DamBreak.MartinMoyce.Where(p => p.T <= fronts[^1].T + 0.5).ToArray(), "MARTIN & MOYCE", out int pw, out int ph);
+                PngWriter.Write(Path.Combine(folder, "front.png"), pw, ph, plot);
+            }
+            File.WriteAllText(Path.Combine(folder, "series.csv"), series.ToString());
+            File.WriteAllText(Path.Combine(folder, "summary.json"), JsonSerializer.Serialize(json, new JsonSerializerOptions { WriteIndented = true }));
+            return summary;
+        }
+
+        static double Interpolate(List<(double T, double Z)> samples, double t)
+        {
+            for (int i = 1; i < samples.Count; i++)
+                if (samples[i].T >= t)
+                    return samples[i - 1].Z + (samples[i].Z - samples[i - 1].Z) * (t - samples[i - 1].T) / (samples[i].T - samples[i - 1].T);
+            return samples[^1].Z;
+        }
+
+        static void WriteSnapshot(string path, FluidParticle[] state, int count)
+        {
+            var text = new StringBuilder(SnapshotColumns + "\n");
+            foreach (FluidParticle p in state.Take(count).OrderBy(p => p.Id))
+                text.Append(string.Create(CultureInfo.InvariantCulture,
+                    $"{p.Id},{p.Position.X:G7},{p.Position.Y:G7},{p.Position.Z:G7},{p.Velocity.X:G7},{p.Velocity.Y:G7},{p.Velocity.Z:G7},{p.Density:G7}\n"));
+            File.WriteAllText(path, text.ToString());
+        }
+
+        static IReadOnlyList<Vector3> Jitter(IReadOnlyList<Vector3> positions, float amount, int seed)
+        {
+            var random = new Random(seed);
+            return positions.Select(p => p + new Vector3((float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f) * (2 * amount)).ToArray();
+        }
+    }
+}

@@ -1,0 +1,213 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.IO.Compression;
+using System.IO.Hashing;
+using System.Linq;
+using System.Text;
+using System.Text.Json;
+using NUnit.Framework;
+using Rivulet.Cli;
+using Rivulet.Cli.Output;
+using Rivulet.Cli.Run;
+
+namespace Rivulet.Tests.Runner
+{
+    /// <summary>
+    /// `rivulet` as a newcomer meets it: bad input gets one line and a non-zero exit with nothing half-written; a
+    /// short run writes frames, a series, a summary, snapshots and the dam-break plot in the documented formats;
+    /// `bench` writes its table and bench.json.
+    /// </summary>
+    [Category("Runner")]
+    public sealed class RunnerTests
+    {
+        string scratch;
+
+        [SetUp]
+        public void CreateScratch()
+        {
+            scratch = Path.Combine(Path.GetTempPath(), "rivulet-runner-" + Guid.NewGuid().ToString("N"));
+            Directory.CreateDirectory(scratch);
+        }
+
+        [TearDown]
+        public void DeleteScratch() => Directory.Delete(scratch, true);
+
+        static (int Code, string Output, string Errors) Rivulet(params string[] args)
+        {
+            var output = new StringWriter();
+            var errors = new StringWriter();
+            int code = Program.Run(args, output, errors);
+            return (code, output.ToString(), errors.ToString());
+        }
+
+        [TestCase(new[] { "run", "tsunami" }, "unknown scene 'tsunami'")]
+        [TestCase(new[] { "run" }, "needs a scene")]
+        [TestCase(new[] { "run", "explosion", "--particles", "lots" }, "--particles must be a whole number")]
+        [TestCase(new[] { "run", "explosion", "--seconds", "-1" }, "--seconds must be a number")]
+        [TestCase(new[] { "run", "explosion", "--seconds", "NaN" }, "--seconds must be a number")]
+        [TestCase(new[] { "run", "explosion", "--particles", "1000", "--radius", "0.01" }, "not both")]
+        [TestCase(new[] { "run", "explosion", "--colour", "blue" }, "unknown option '--colour'")]
+        [TestCase(new[] { "run", "explosion", "--snapshots", "0.1,9" }, "--snapshots takes")]
+        [TestCase(new[] { "run", "explosion", "--radius", "0.3" }, "particle")]
+        [TestCase(new[] { "bench", "--counts", "4096,x" }, "--counts takes")]
+        [TestCase(new[] { "fly" }, "unknown command 'fly'")]
+        public void BadInputGetsOneLineAndANonZeroExit(string[] args, string expected)
+        {
+            var (code, output, errors) = Rivulet(args.Concat(new[] { "--out", Path.Combine(scratch, "out") }).ToArray());
+            Assert.That(code, Is.EqualTo(2), errors);
+            Assert.That(errors, Does.StartWith("rivulet: ").And.Contain(expected));
+            Assert.That(errors.TrimEnd().Split('\n'), Has.Length.EqualTo(1), "one line");
+            Assert.That(output, Is.Empty);
+            Assert.That(Directory.GetFileSystemEntries(scratch), Is.Empty, "nothing written");
+        }
+
+        [Test]
+        public void AMissingDeviceFailsWithoutTouchingThePreviousResult()
+        {
+            string folder = Path.Combine(scratch, "out");
+            Directory.CreateDirectory(folder);
+            File.WriteAllText(Path.Combine(folder, "summary.json"), "previous");
+            var (code, _, errors) = Rivulet("run", "dam-break", "--particles", "500", "--device", "no-such-gpu", "--out", folder);
+            Assert.That(code, Is.EqualTo(3));
+            Assert.That(errors, Does.StartWith("rivulet: ").And.Contain("no-such-gpu"));
+            Assert.That(File.ReadAllText(Path.Combine(folder, "summary.json")), Is.EqualTo("previous"));
+            Assert.That(Directory.GetFileSystemEntries(scratch), Is.EqualTo(new[] { folder }), "no staging folder left behind");
+        }
+
+        [Test]
+        public void AnUnwritableOutputFolderIsNamed()
+        {
+            string file = Path.Combine(scratch, "a-file");
+            File.WriteAllText(file, "");
+            var (code, _, errors) = Rivulet("run", "dam-break", "--particles", "500", "--out", Path.Combine(file, "out"));
+            Assert.That(code, Is.EqualTo(2));
+            Assert.That(errors, Does.Contain("cannot write to").And.Contain("--out"));
+        }
+
+        [Test]
+        public void ADamBreakRunWritesEveryOutputInItsDocumentedFormat()
+        {
+            string folder = Path.Combine(scratch, "dam");
+            var (code, output, errors) = Rivulet("run", "dam-break", "--particles", "600", "--seconds", "0.1", "--fps", "20",
+                "--snapshots", "0,0.05", "--width", "160", "--height", "90", "--out", folder);
+            Assert.That(code, Is.EqualTo(0), errors);
+            Assert.That(output, Does.Contain("outputs in " + folder).And.Contain("front at T"));
+
+            string[] frames = Directory.GetFiles(Path.Combine(folder, "frames"), "*.png").OrderBy(f => f).ToArray();
+            Assert.That(frames.Select(Path.GetFileName), Is.EqualTo(Enumerable.Range(0, 3).Select(i => $"frame_{i:D4}.png")));
+            var (width, height, pixels) = ReadPng(frames[^1]);
+            Assert.That((width, height), Is.EqualTo((160, 90)));
+            Assert.That(pixels.Distinct().Count(), Is.GreaterThan(8), "the frame shows something");
+            Assert.That(ReadPng(Path.Combine(folder, "front.png")).Width, Is.GreaterThan(100));
+
+            string[] series = File.ReadAllLines(Path.Combine(folder, "series.csv"));
+            Assert.That(series[0], Is.EqualTo(RunCommand.SeriesColumns));
+            Assert.That(series, Has.Length.EqualTo(1 + frames.Length), "one row per frame");
+            int columns = RunCommand.SeriesColumns.Split(',').Length;
+            double previous = -1;
+            foreach (string row in series.Skip(1))
+            {
+                double[] values = row.Split(',').Select(v => double.Parse(v, System.Globalization.CultureInfo.InvariantCulture)).ToArray();
+                Assert.That(values, Has.Length.EqualTo(columns), row);
+                Assert.That(values.All(double.IsFinite), row);
+                Assert.That(values[0], Is.GreaterThan(previous), "time increases");
+                previous = values[0];
+            }
+
+            using var summary = JsonDocument.Parse(File.ReadAllText(Path.Combine(folder, "summary.json")));
+            JsonElement root = summary.RootElement;
+            int particles = root.GetProperty("particles").GetInt32();
+            Assert.That(root.GetProperty("scene").GetString(), Is.EqualTo("dam-break"));
+            Assert.That(root.GetProperty("simulated_s").GetDouble(), Is.EqualTo(0.1).Within(1e-6));
+            Assert.That(root.GetProperty("substeps").GetInt64(), Is.GreaterThan(0));
+            Assert.That(root.GetProperty("dam_break_front").GetArrayLength(), Is.GreaterThan(0));
+
+            string[] snapshots = Directory.GetFiles(Path.Combine(folder, "snapshots")).Select(Path.GetFileName).OrderBy(f => f).ToArray();
+            Assert.That(snapshots, Is.EqualTo(new[] { "snapshot_t0.000.csv", "snapshot_t0.050.csv" }));
+            string[] rows = File.ReadAllLines(Path.Combine(folder, "snapshots", snapshots[1]));
+            Assert.That(rows[0], Is.EqualTo(RunCommand.SnapshotColumns));
+            Assert.That(rows, Has.Length.EqualTo(1 + particles));
+            Assert.That(rows.Skip(1).Select(r => int.Parse(r.Split(',')[0])), Is.EqualTo(Enumerable.Range(0, particles)), "one row per particle, by id");
+            Assert.That(Directory.GetFileSystemEntries(scratch), Is.EqualTo(new[] { folder }), "no staging folder left behind");
+        }
+
+        [Test]
+        public void BenchPrintsPerKernelTimingsAndWritesBenchJson()
+        {
+            var (code, output, errors) = Rivulet("bench", "--counts", "600,1200", "--warmup", "1", "--substeps", "2", "--out", scratch);
+            Assert.That(code, Is.EqualTo(0), errors);
+            Assert.That(output, Does.Contain("ms/substep").And.Contain("Density").And.Contain("substep time ~ N^"));
+            using var bench = JsonDocument.Parse(File.ReadAllText(Path.Combine(scratch, "bench.json")));
+            JsonElement[] runs = bench.RootElement.GetProperty("runs").EnumerateArray().ToArray();
+            Assert.That(runs, Has.Length.EqualTo(2));
+            Assert.That(double.IsFinite(bench.RootElement.GetProperty("exponent").GetDouble()));
+            foreach (JsonElement run in runs)
+            {
+                Assert.That(run.GetProperty("gpu_bytes_end").GetInt64(), Is.EqualTo(run.GetProperty("gpu_bytes_start").GetInt64()), "no buffer grows");
+                Assert.That(run.GetProperty("dispatches_per_substep").GetDouble(), Is.GreaterThan(5));
+                var kernels = run.GetProperty("kernels").EnumerateObject().ToArray();
+                Assert.That(kernels.Select(k => k.Name), Has.Some.Contains("Density"));
+                Assert.That(kernels.All(k => k.Value.GetProperty("ms_per_substep").GetDouble() >= 0));
+            }
+        }
+
+        [Test]
+        public void PngFilesAreValidAndHoldTheirPixels()
+        {
+            const int width = 7, height = 5;
+            var rgb = new byte[width * height * 3];
+            new Random(3).NextBytes(rgb);
+            string path = Path.Combine(scratch, "image.png");
+            PngWriter.Write(path, width, height, rgb);
+            var (w, h, pixels) = ReadPng(path);
+            Assert.That((w, h), Is.EqualTo((width, height)));
+            Assert.That(pixels, Is.EqualTo(rgb));
+        }
+
+        /// <summary>Reads an 8-bit RGB PNG without filters, checking the signature and every chunk's CRC-32.</summary>
+        static (int Width, int Height, byte[] Rgb) ReadPng(string path)
+        {
+            byte[] file = File.ReadAllBytes(path);
+            Assert.That(file.Take(8), Is.EqualTo(new byte[] { 0x89, 0x50, 0x4E, 0x47, 0x0D, 0x0A, 0x1A, 0x0A }), "PNG signature");
+            int width = 0, height = 0;
+            using var idat = new MemoryStream();
+            var types = new List<string>();
+            for (int at = 8; at < file.Length;)
+            {
+                int length = BigEndian(file, at);
+                string type = Encoding.ASCII.GetString(file, at + 4, 4);
+                types.Add(type);
+                uint crc = (uint)BigEndian(file, at + 8 + length);
+                Assert.That(Crc32.HashToUInt32(file.AsSpan(at + 4, 4 + length)), Is.EqualTo(crc), $"{type} CRC");
+                if (type == "IHDR")
+                {
+                    width = BigEndian(file, at + 8);
+                    height = BigEndian(file, at + 12);
+                    Assert.That(file[at + 16], Is.EqualTo(8), "bit depth");
+                    Assert.That(file[at + 17], Is.EqualTo(2), "truecolour");
+                }
+                if (type == "IDAT")
+                    idat.Write(file, at + 8, length);
+                at += 12 + length;
+            }
+            Assert.That(types.First(), Is.EqualTo("IHDR"));
+            Assert.That(types.Last(), Is.EqualTo("IEND"));
+            idat.Position = 0;
+            using var inflated = new MemoryStream();
+            using (var zlib = new ZLibStream(idat, CompressionMode.Decompress))
+                zlib.CopyTo(inflated);
+            byte[] raw = inflated.ToArray();
+            Assert.That(raw, Has.Length.EqualTo(height * (1 + width * 3)));
+            var rgb = new byte[width * height * 3];
+            for (int y = 0; y < height; y++)
+            {
+                Assert.That(raw[y * (1 + width * 3)], Is.EqualTo(0), "filter type none");
+                Array.Copy(raw, y * (1 + width * 3) + 1, rgb, y * width * 3, width * 3);
+            }
+            return (width, height, rgb);
+        }
+
+        static int BigEndian(byte[] data, int at) => (data[at] << 24) | (data[at + 1] << 16) | (data[at + 2] << 8) | data[at + 3];
+    }
+}

@@ -1,0 +1,75 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using NUnit.Framework;
+using Rivulet.Core.Analysis;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Setup.Scenes;
+using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
+
+namespace Rivulet.Tests.Physics
+{
+    /// <summary>
+    /// A water layer at rest on a floor, started in hydrostatic equilibrium, compared with p(y) = rho0 g (H - y).
+    /// The tank is periodic sideways, the layer of infinite extent the analytic solution describes, so the bulk is
+    /// everything 2h away from the floor and the surface. Settling: the lattice the particles start on relaxes into
+    /// a denser packing (SPH's rest state is not a cubic lattice), so the first second runs with velocity damping;
+    /// the second runs with the undamped solver, which must keep the fluid at rest (v_rms below 1% of sqrt(g H)).
+    /// Then the bulk density is within 1% of rho0, the pressure falls with height at rho0 g within 5%, and no
+    /// particle has left the tank. (Walled tanks are exercised by the buoyancy and dam-break tests.)
+    /// </summary>
+    [Category("Physics")]
+    public sealed class HydrostaticTests
+    {
+        const float Height = 0.4f;
+        const double RelaxSeconds = 1.0, SettleSeconds = 2.0;
+
+        [Test]
+        public void SettledTankMatchesHydrostatics()
+        {
+            using IGpuDevice gpu = TestGpu.CreateForPhysics();
+            FluidScene scene = HydrostaticTank.Create(Height, layers: 16, columnsX: 10, columnsZ: 10);
+            scene.Parameters.PeriodicX = true;
+            scene.Parameters.PeriodicZ = true;
+            using var solver = new FluidSolver(gpu, scene);
+            FluidParameters parameters = solver.Parameters;
+            var particles = new FluidParticle[solver.ParticleCount];
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            uint escapes = 0;
+            var speeds = new List<double>();
+            Settling.Run(solver, RelaxSeconds, SettleSeconds, s =>
+            {
+                escapes += s.ReadStatistics().Escapes;
+                if (s.SimulatedTime > SettleSeconds - 0.5)
+                {
+                    s.ReadParticles(particles);
+                    speeds.Add(FlowMeasures.RmsSpeed(particles, s.ParticleCount));
+                }
+            });
+            solver.ReadParticles(particles);
+
+            float h = parameters.SupportRadius;
+            float top = particles.Max(p => p.Position.Y);
+            var bulk = particles.Where(p => p.Position.Y > 2 * h && p.Position.Y < top - 2 * h).ToArray();
+            double densityError = bulk.Average(p => Math.Abs(p.Density / parameters.RestDensity - 1));
+            float stiffness = TaitEquation.Stiffness(parameters.RestDensity, solver.SpeedOfSound);
+            var (_, slope) = FlowMeasures.FitLine(
+                bulk.Select(p => (double)p.Position.Y).ToArray(),
+                bulk.Select(p => (double)TaitEquation.Pressure(p.Density, parameters.RestDensity, stiffness)).ToArray());
+            double expectedSlope = -parameters.RestDensity * parameters.Gravity.Length();
+            double vrms = speeds.Average();
+            double limit = 0.01 * Math.Sqrt(parameters.Gravity.Length() * Height);
+
+            TestContext.WriteLine($"bulk: {bulk.Length} particles");
+            TestContext.WriteLine($"{solver.ParticleCount} particles, {solver.SubstepCount} substeps of {solver.TimeStepLimit * 1e3:F3} ms, {clock.Elapsed.TotalSeconds:F0} s");
+            TestContext.WriteLine($"bulk density error {densityError:P3} (limit 1%), pressure slope {slope:F1} Pa/m vs {expectedSlope:F1} ({slope / expectedSlope - 1:P2}), v_rms {vrms:E2} m/s (limit {limit:E2}), escapes {escapes}");
+            Assert.That(densityError, Is.LessThanOrEqualTo(0.01), "bulk density error");
+            Assert.That(slope / expectedSlope, Is.EqualTo(1.0).Within(0.05), "pressure-depth slope / rho0 g");
+            Assert.That(vrms, Is.LessThan(limit), "v_rms after settling");
+            Assert.That(escapes, Is.EqualTo(0u), "particles that left the tank");
+            Assert.That(particles.All(p => scene.Container.Contains(p.Position)), Is.True, "every particle inside the tank");
+            TestGpu.AssertHealthy(gpu);
+        }
+    }
+}

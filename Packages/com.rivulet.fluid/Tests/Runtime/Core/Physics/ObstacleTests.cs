@@ -1,0 +1,149 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Numerics;
+using NUnit.Framework;
+using Rivulet.Core.Analysis;
+using Rivulet.Core.Geometry;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Obstacles;
+using Rivulet.Core.Setup.Scenes;
+using Rivulet.Core.Solver;
+
+namespace Rivulet.Tests.Physics
+{
+    /// <summary>
+    /// Obstacles against physics: a box held under water feels the buoyancy rho0 g V; after a splash no particle is
+    /// inside a box, sphere, capsule or mesh; a moving box pushes fluid without particles tunnelling into it.
+    /// </summary>
+    [Category("Physics")]
+    public sealed class ObstacleTests
+    {
+        [Test]
+        public void ASubmergedBoxFeelsTheBuoyancyOfItsVolume()
+        {
+            using IGpuDevice gpu = TestGpu.CreateForPhysics();
+            // A slab 8 x 4 x 8 spacings: wide faces carry the buoyancy; edges, which a support of two spacings
+            // rounds off, matter less than on a small cube. The tank is periodic sideways (an open lake around the
+            // box, 3 spacings of water between it and its periodic images) so only the floor is a wall.
+            const float spacing = 0.025f, height = 16 * spacing;
+            const int columns = 14;
+            var half = new Vector3(4 * spacing, 2 * spacing, 4 * spacing);
+            Vector3 middle = HydrostaticTank.Create(height, layers: 16, columnsX: columns, columnsZ: columns).Container.Center;
+            Bounds box = Bounds.FromCenterSize(new Vector3(middle.X, height / 2, middle.Z), 2 * half);
+            FluidScene scene = HydrostaticTank.Create(height, layers: 16, columnsX: columns, columnsZ: columns, exclusions: new[] { box });
+            scene.Parameters.PeriodicX = true;
+            scene.Parameters.PeriodicZ = true;
+            using var solver = new FluidSolver(gpu, scene);
+            int handle = solver.AddObstacle(ObstacleDescription.Box(half), ObstaclePose.At(box.Center));
+            var forces = new ObstacleForce[solver.ObstacleForces.Count];
+            var samples = new List<double>();
+            Settling.Run(solver, 1.0, 2.0, s =>
+            {
+                if (s.SimulatedTime > 1.5)
+                {
+                    s.ReadObstacleForces(forces);
+                    samples.Add(forces[handle].Force.Y);
+                }
+            });
+            double expected = solver.Parameters.RestDensity * solver.Parameters.Gravity.Length() * box.Volume;
+            double measured = samples.Average();
+            TestContext.WriteLine($"buoyancy {measured:F3} N vs rho0 g V = {expected:F3} N ({measured / expected - 1:+0.0%;-0.0%}), spread {samples.Min():F2}..{samples.Max():F2} N over {samples.Count} frames; lateral {forces[handle].Force.X:F3}, {forces[handle].Force.Z:F3} N; spacing {spacing} m");
+            Assert.That(measured / expected, Is.EqualTo(1.0).Within(0.05), "vertical force / rho0 g V");
+            TestGpu.AssertHealthy(gpu);
+        }
+
+        [Test]
+        public void NoParticleEndsUpInsideAnyObstacle()
+        {
+            using IGpuDevice gpu = TestGpu.CreateForPhysics();
+            FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 16, tankLength: 4f);
+            scene.MaxObstacles = 4;
+            scene.MaxObstacleSamples = 8192;
+            using var solver = new FluidSolver(gpu, scene);
+            float z = scene.Container.Center.Z;
+            float depth = scene.Container.Size.Z;
+            var obstacles = new List<(ObstacleDescription Shape, ObstaclePose Pose)>
+            {
+                (ObstacleDescription.Box(new Vector3(0.03f, 0.03f, depth)), ObstaclePose.At(new Vector3(0.18f, 0.03f, z))),
+                (ObstacleDescription.Sphere(0.03f), ObstaclePose.At(new Vector3(0.26f, 0.035f, z))),
+                (ObstacleDescription.Capsule(0.02f, depth), ObstaclePose.At(new Vector3(0.33f, 0.06f, z), Quaternion.CreateFromAxisAngle(Vector3.UnitX, MathF.PI / 2))),
+                (CubeMesh(0.025f), ObstaclePose.At(new Vector3(0.37f, 0.025f, z))),
+            };
+            foreach (var (shape, pose) in obstacles)
+                solver.AddObstacle(shape, pose);
+            var particles = new FluidParticle[solver.ParticleCount];
+            int worst = 0;
+            while (solver.SimulatedTime < 0.35)
+            {
+                solver.Advance(1f / 60f);
+                solver.ReadParticles(particles);
+                worst = Math.Max(worst, particles.Count(p => obstacles.Any(o => Inside(o.Shape, o.Pose, p.Position))));
+            }
+            TestContext.WriteLine($"most particles inside an obstacle at any frame: {worst} of {solver.ParticleCount}; {solver.SubstepCount} substeps");
+            Assert.That(worst, Is.EqualTo(0), "particles inside obstacles");
+            TestGpu.AssertHealthy(gpu);
+        }
+
+        [Test]
+        public void AMovingBoxPushesFluidWithoutTunnelling()
+        {
+            using IGpuDevice gpu = TestGpu.CreateForPhysics();
+            FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 24, columnsZ: 6);
+            scene.Parameters.PeriodicZ = true;
+            using var solver = new FluidSolver(gpu, scene);
+            var half = new Vector3(0.025f, 0.06f, scene.Container.Size.Z);
+            float speed = 0.5f;
+            var pose = ObstaclePose.At(new Vector3(0.05f, 0.1f, scene.Container.Center.Z));
+            pose.LinearVelocity = new Vector3(speed, 0, 0);
+            var box = ObstacleDescription.Box(half);
+            int handle = solver.AddObstacle(box, pose);
+            var particles = new FluidParticle[solver.ParticleCount];
+            solver.ReadParticles(particles);
+            double startX = particles.Average(p => p.Position.X);
+            int worst = 0;
+            float dt = 1f / 120f;
+            for (int frame = 0; frame < 48; frame++)
+            {
+                pose.Position += pose.LinearVelocity * dt;
+                solver.SetObstaclePose(handle, pose);
+                solver.Advance(dt);
+                solver.ReadParticles(particles);
+                worst = Math.Max(worst, particles.Count(p => Inside(box, pose, p.Position)));
+            }
+            double pushed = particles.Average(p => p.Position.X) - startX;
+            TestContext.WriteLine($"box moved {speed * 48 * dt:F3} m at {speed} m/s; fluid centre of mass moved {pushed * 1000:F1} mm; most particles inside the box at any frame: {worst}");
+            Assert.That(worst, Is.EqualTo(0), "particles inside the moving box");
+            Assert.That(pushed, Is.GreaterThan(0.001), "the fluid is pushed along");
+            TestGpu.AssertHealthy(gpu);
+        }
+
+        static ObstacleDescription CubeMesh(float half)
+        {
+            var v = new List<Vector3>();
+            for (int i = 0; i < 8; i++)
+                v.Add(new Vector3((i & 1) == 0 ? -half : half, (i & 2) == 0 ? -half : half, (i & 4) == 0 ? -half : half));
+            int[] faces = { 0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5 };
+            var triangles = new List<int>();
+            for (int f = 0; f < faces.Length; f += 4)
+                triangles.AddRange(new[] { faces[f], faces[f + 1], faces[f + 2], faces[f], faces[f + 2], faces[f + 3] });
+            return ObstacleDescription.Mesh(v, triangles);
+        }
+
+        /// <summary>Whether a particle centre lies inside the obstacle's true shape (the mesh here is a cube).</summary>
+        static bool Inside(ObstacleDescription shape, ObstaclePose pose, Vector3 position)
+        {
+            Vector3 local = Vector3.Transform(position - pose.Position, Quaternion.Inverse(pose.Rotation));
+            Vector3 e = shape.Shape == ObstacleShape.Mesh ? MeshSampler.Bounds(shape.Vertices).HalfSize : shape.Extents;
+            switch (shape.Shape)
+            {
+                case ObstacleShape.Sphere:
+                    return local.Length() < e.X;
+                case ObstacleShape.Capsule:
+                    return (local - new Vector3(0, Math.Clamp(local.Y, -e.Y, e.Y), 0)).Length() < e.X;
+                default:
+                    return Math.Abs(local.X) < e.X && Math.Abs(local.Y) < e.Y && Math.Abs(local.Z) < e.Z;
+            }
+        }
+    }
+}

@@ -1,0 +1,65 @@
+using System;
+using System.Linq;
+using NUnit.Framework;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Setup.Scenes;
+using Rivulet.Core.Solver;
+
+namespace Rivulet.Tests.Physics
+{
+    /// <summary>
+    /// Plane Poiseuille flow in a periodic channel (Morris et al. 1997) against the analytic series solution: the
+    /// steady centre-line speed within 5% of F L^2 / (8 nu), and the transient at t = 0.1 L^2 / nu as a check on
+    /// how fast viscosity acts.
+    /// </summary>
+    [Category("Physics")]
+    public sealed class PoiseuilleTests
+    {
+        const float Width = 1e-3f, Force = 1e-4f, Viscosity = 1e-6f;
+
+        [Test]
+        public void VelocityProfileMatchesTheAnalyticSolution()
+        {
+            using IGpuDevice gpu = TestGpu.CreateForPhysics();
+            FluidScene scene = PoiseuilleChannel.Create(Width, 20, Force, Viscosity);
+            using var solver = new FluidSolver(gpu, scene);
+            var particles = new FluidParticle[solver.ParticleCount];
+            double steadyMax = Force * Width * Width / (8 * Viscosity);
+
+            double transientTime = 0.1 * Width * Width / Viscosity;
+            RunTo(solver, transientTime);
+            solver.ReadParticles(particles);
+            double transient = CentreSpeed(particles, solver.ParticleCount);
+            double transientExpected = PoiseuilleChannel.Velocity(Width / 2, solver.SimulatedTime, Width, Force, Viscosity);
+
+            RunTo(solver, 1.5 * Width * Width / Viscosity);
+            solver.ReadParticles(particles);
+            double steady = CentreSpeed(particles, solver.ParticleCount);
+            double worst = 0;
+            for (int bin = 0; bin < 10; bin++)
+            {
+                double y0 = bin * Width / 10, y1 = y0 + Width / 10;
+                var inBin = particles.Take(solver.ParticleCount).Where(p => p.Position.Y >= y0 && p.Position.Y < y1).ToArray();
+                double u = inBin.Average(p => p.Velocity.X);
+                double expected = PoiseuilleChannel.Velocity((y0 + y1) / 2, solver.SimulatedTime, Width, Force, Viscosity);
+                worst = Math.Max(worst, Math.Abs(u - expected) / steadyMax);
+            }
+
+            TestContext.WriteLine($"t = {transientTime:F3} s: centre {transient:E3} m/s vs {transientExpected:E3} ({transient / transientExpected - 1:+0.0%;-0.0%})");
+            TestContext.WriteLine($"steady (t = {solver.SimulatedTime:F2} s): centre {steady:E3} m/s vs {steadyMax:E3} ({steady / steadyMax - 1:+0.0%;-0.0%}); worst bin {worst:P1} of u_max; {solver.SubstepCount} substeps");
+            Assert.That(steady / steadyMax, Is.EqualTo(1.0).Within(0.05), "steady centre-line speed");
+            Assert.That(transient / transientExpected, Is.EqualTo(1.0).Within(0.10), "centre-line speed during spin-up");
+            Assert.That(worst, Is.LessThan(0.1), "profile, worst of 10 bins, relative to u_max");
+            TestGpu.AssertHealthy(gpu);
+        }
+
+        static void RunTo(FluidSolver solver, double seconds)
+        {
+            while (solver.SimulatedTime < seconds - 1e-9)
+                solver.Substep((float)Math.Min(solver.TimeStepLimit, seconds - solver.SimulatedTime));
+        }
+
+        static double CentreSpeed(FluidParticle[] particles, int count) =>
+            particles.Take(count).Where(p => Math.Abs(p.Position.Y - Width / 2) < Width / 10).Average(p => p.Velocity.X);
+    }
+}

@@ -1,0 +1,193 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Numerics;
+using NUnit.Framework;
+using Rivulet.Core.Analysis;
+using Rivulet.Core.Geometry;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Obstacles;
+using Rivulet.Core.Setup;
+using Rivulet.Core.Setup.Scenes;
+using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
+
+namespace Rivulet.Tests
+{
+    /// <summary>
+    /// FluidSolver's contracts: momentum, mass and identity are conserved; stepping allocates nothing and makes no
+    /// buffers; bad input gives a clear error or a reported, bounded outcome, and never NaN.
+    /// </summary>
+    public sealed class SolverTests : GpuTest
+    {
+        static FluidScene PeriodicBox(int n, float jitter, int seed = 1)
+        {
+            var parameters = new FluidParameters { Gravity = Vector3.Zero, SpeedOfSound = 20f, PeriodicX = true, PeriodicY = true, PeriodicZ = true, Viscosity = 1e-4f };
+            float rest = new SmoothingKernel(parameters.SupportRadius).RestSpacing(parameters.Spacing) * 0.995f;
+            var random = new Random(seed);
+            var positions = new List<Vector3>();
+            var velocities = new List<Vector3>();
+            for (int x = 0; x < n; x++)
+                for (int y = 0; y < n; y++)
+                    for (int z = 0; z < n; z++)
+                    {
+                        positions.Add(new Vector3(x + 0.5f, y + 0.5f, z + 0.5f) * rest);
+                        velocities.Add(new Vector3((float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f, (float)random.NextDouble() - 0.5f) * jitter);
+                    }
+            return new FluidScene { Parameters = parameters, Container = Bounds.FromMinMax(Vector3.Zero, new Vector3(n * rest)), FluidPositions = positions, FluidVelocities = velocities, MaxObstacles = 1, MaxObstacleSamples = 1 };
+        }
+
+        [Test]
+        public void PairForcesConserveMomentumAndParticles()
+        {
+            FluidScene scene = PeriodicBox(8, 0.5f);
+            using var solver = new FluidSolver(Gpu, scene);
+            var particles = new FluidParticle[solver.ParticleCount];
+            float mass = solver.Parameters.ParticleMass;
+            solver.ReadParticles(particles);
+            Vector3 before = FlowMeasures.Momentum(particles, solver.ParticleCount, mass);
+            double scale = particles.Sum(p => mass * p.Velocity.Length());
+            for (int i = 0; i < 200; i++)
+                solver.Substep(solver.TimeStepLimit);
+            solver.ReadParticles(particles);
+            Vector3 after = FlowMeasures.Momentum(particles, solver.ParticleCount, mass);
+            TestContext.WriteLine($"momentum {before} -> {after} (|p| sum {scale:E3})");
+            Assert.That((after - before).Length() / scale, Is.LessThan(1e-4), "net momentum change relative to total |p|: pairwise forces cancel");
+            Assert.That(particles.Select(p => p.Id).Distinct().Count(), Is.EqualTo(scene.FluidPositions.Count), "every particle keeps its identity");
+            Assert.That(particles.All(p => float.IsFinite(p.Position.X) && float.IsFinite(p.Velocity.X)), Is.True);
+            TestGpu.AssertHealthy(Gpu);
+        }
+
+        [Test]
+        public void SteppingAllocatesNothingAndMakesNoBuffers()
+        {
+            var counting = new CountingGpuDevice(Gpu);
+            FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 8, tankLength: 3f);
+            scene.MaxObstacles = 2;
+            scene.MaxObstacleSamples = 2048;
+            using var solver = new FluidSolver(counting, scene);
+            int handle = solver.AddObstacle(ObstacleDescription.Sphere(0.03f), ObstaclePose.At(new Vector3(0.2f, 0.05f, scene.Container.Center.Z)));
+            int buffers = counting.BuffersCreated, programs = counting.ProgramsLoaded;
+            var pose = ObstaclePose.At(new Vector3(0.2f, 0.05f, scene.Container.Center.Z));
+            for (int i = 0; i < 10; i++)
+                solver.Advance(1f / 60f); // warm-up: first-use dictionary growth in the device
+            long allocated = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < 100; i++)
+            {
+                pose.Position.X += 1e-4f;
+                solver.SetObstaclePose(handle, pose);
+                solver.Substep(solver.TimeStepLimit);
+            }
+            long grown = GC.GetAllocatedBytesForCurrentThread() - allocated;
+            TestContext.WriteLine($"managed bytes allocated over 100 substeps: {grown}");
+            Assert.That(grown, Is.EqualTo(0), "managed allocation on the stepping path");
+            Assert.That(counting.BuffersCreated, Is.EqualTo(buffers), "buffers created after initialisation");
+            Assert.That(counting.ProgramsLoaded, Is.EqualTo(programs), "programs loaded after initialisation");
+        }
+
+        [Test]
+        public void EmptyAndInvalidSetupsAreRefusedWithTheReason()
+        {
+            FluidScene Good() => DamBreak.Create(0.1f, 8, 3f);
+            FluidConfigurationException Refusal(FluidScene scene) => Assert.Throws<FluidConfigurationException>(() => new FluidSolver(Gpu, scene).Dispose());
+
+            var empty = Good();
+            empty.FluidPositions = new List<Vector3>();
+            Assert.That(Refusal(empty).Message, Does.Contain("no particles"));
+
+            var radius = Good();
+            radius.Parameters.ParticleRadius = 0f;
+            Assert.That(Refusal(radius).Message, Does.Contain("ParticleRadius"));
+
+            var density = Good();
+            density.Parameters.RestDensity = -1f;
+            Assert.That(Refusal(density).Message, Does.Contain("RestDensity"));
+
+            var nan = Good();
+            var positions = nan.FluidPositions.ToList();
+            positions[3] = new Vector3(float.NaN, 0, 0);
+            nan.FluidPositions = positions;
+            Assert.That(Refusal(nan).Message, Does.Contain("NaN").And.Contain("#3"));
+
+            var outside = Good();
+            positions = outside.FluidPositions.ToList();
+            positions[0] = new Vector3(-5, 0, 0);
+            outside.FluidPositions = positions;
+            Assert.That(Refusal(outside).Message, Does.Contain("outside the container"));
+
+            var gravity = Good();
+            gravity.Parameters.Gravity = new Vector3(0, float.NaN, 0);
+            Assert.That(Refusal(gravity).Message, Does.Contain("Gravity"));
+        }
+
+        [Test]
+        public void NeighbourOverflowIsReportedAndBounded()
+        {
+            FluidScene scene = DamBreak.Create(0.1f, 8, 3f);
+            scene.NeighbourCapacity = 8;
+            using var solver = new FluidSolver(Gpu, scene);
+            for (int i = 0; i < 5; i++)
+                solver.Substep(solver.TimeStepLimit);
+            SolverStatistics stats = solver.ReadStatistics();
+            TestContext.WriteLine($"overflowing particle-steps {stats.NeighbourOverflows}, most neighbours {stats.MaxNeighbours} for capacity 8");
+            Assert.That(stats.NeighbourOverflows, Is.GreaterThan(0u));
+            Assert.That(stats.MaxNeighbours, Is.GreaterThan(8u), "the true count is reported");
+            TestGpu.AssertHealthy(Gpu);
+        }
+
+        [Test]
+        public void AnyImpulseOrWaveStaysBoundedAndFinite()
+        {
+            FluidScene scene = DamBreak.Create(0.1f, 8, 3f);
+            using var solver = new FluidSolver(Gpu, scene);
+            solver.ApplyImpulse(new Vector3(0.05f, 0.05f, scene.Container.Center.Z), 0.2f, 1e9f);
+            for (int i = 0; i < 20; i++)
+                solver.Substep(solver.TimeStepLimit);
+            solver.ApplyWave(scene.Container, new Vector3(0, -1e9f, 0));
+            for (int i = 0; i < 20; i++)
+                solver.Substep(solver.TimeStepLimit);
+            var particles = new FluidParticle[solver.ParticleCount];
+            solver.ReadParticles(particles);
+            SolverStatistics stats = solver.ReadStatistics();
+            float fastest = particles.Max(p => p.Velocity.Length());
+            TestContext.WriteLine($"fastest {fastest:F2} m/s (limit {solver.SpeedLimit:F2}); escapes {stats.Escapes}, resets {stats.Resets}");
+            Assert.That(particles.All(p => float.IsFinite(p.Position.X) && float.IsFinite(p.Position.Y) && float.IsFinite(p.Velocity.Y) && float.IsFinite(p.Density)), Is.True, "no NaN");
+            Assert.That(fastest, Is.LessThanOrEqualTo(solver.SpeedLimit * 1.001f), "speeds stay within the solver's limit");
+            Assert.That(particles.All(p => scene.Container.Contains(p.Position)), Is.True, "every particle inside the container");
+            Assert.That(() => solver.ApplyImpulse(new Vector3(float.NaN), 1, 1), Throws.ArgumentException);
+            TestGpu.AssertHealthy(Gpu);
+        }
+
+        [Test]
+        public void ATimeStepAboveTheLimitIsClampedWithAWarningNamingIt()
+        {
+            var warnings = new List<string>();
+            FluidScene scene = DamBreak.Create(0.1f, 8, 3f);
+            scene.Parameters.TimeStep = 1f;
+            scene.Warning = warnings.Add;
+            using var solver = new FluidSolver(Gpu, scene);
+            StepReport report = solver.Advance(1f / 60f);
+            Assert.That(report.TimeStep, Is.LessThanOrEqualTo(solver.TimeStepLimit * 1.0001f));
+            Assert.That(warnings, Has.Some.Contains("TimeStep").And.Some.Contains("exceeds"));
+            Assert.That(report.SubstepCapReached, Is.True, "a 1/60 s frame needs more than the default 8 substeps here");
+            Assert.That(warnings, Has.Some.Contains("MaxSubstepsPerFrame"));
+        }
+
+        [Test]
+        public void DegenerateObstacleMeshesAreRefusedOrCleaned()
+        {
+            FluidScene scene = DamBreak.Create(0.1f, 8, 3f);
+            scene.MaxObstacles = 2;
+            scene.MaxObstacleSamples = 4096;
+            using var solver = new FluidSolver(Gpu, scene);
+            var flat = new[] { Vector3.Zero, Vector3.Zero, Vector3.Zero };
+            Assert.That(() => solver.AddObstacle(ObstacleDescription.Mesh(flat, new[] { 0, 1, 2 }), ObstaclePose.At(Vector3.Zero)),
+                Throws.ArgumentException.With.Message.Contains("no usable triangle"));
+            var vertices = new[] { Vector3.Zero, new Vector3(0.05f, 0, 0), new Vector3(0, 0.05f, 0) };
+            Assert.That(() => solver.AddObstacle(ObstacleDescription.Mesh(vertices, new[] { 0, 1, 2, 0, 0, 1, 0, 1, 9 }), ObstaclePose.At(new Vector3(0.1f, 0.1f, 0.01f))), Throws.Nothing,
+                "a mesh with some degenerate or out-of-range triangles keeps its good ones");
+            Assert.That(() => solver.AddObstacle(ObstacleDescription.Sphere(0.02f), new ObstaclePose { Rotation = Quaternion.Identity, Position = new Vector3(float.NaN) }), Throws.ArgumentException);
+            Assert.That(() => solver.AddObstacle(ObstacleDescription.Sphere(-1f), ObstaclePose.At(Vector3.Zero)), Throws.ArgumentException);
+        }
+    }
+}

@@ -1,0 +1,48 @@
+using System.Linq;
+using System.Numerics;
+using NUnit.Framework;
+using Rivulet.Core.Geometry;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Setup.Scenes;
+using Rivulet.Core.Solver;
+
+namespace Rivulet.Tests
+{
+    /// <summary>The seed's sources: the impulse pushes particles radially away from its centre, the wave push moves a region's particles.</summary>
+    public sealed class SourceTests : GpuTest
+    {
+        [Test]
+        public void AnImpulsePushesParticlesAwayFromItsCentre()
+        {
+            FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 8, columnsZ: 8);
+            using var solver = new FluidSolver(Gpu, scene);
+            var centre = new Vector3(scene.Container.Center.X, 0.1f, scene.Container.Center.Z);
+            solver.ApplyImpulse(centre, 0.08f, 2f);
+            solver.Substep(solver.TimeStepLimit * 0.01f);
+            var particles = new FluidParticle[solver.ParticleCount];
+            solver.ReadParticles(particles);
+            var near = particles.Where(p => (p.Position - centre).Length() is > 0.01f and < 0.06f).ToArray();
+            var far = particles.Where(p => (p.Position - centre).Length() > 0.1f).ToArray();
+            Assert.That(near, Is.Not.Empty);
+            Assert.That(near.All(p => Vector3.Dot(p.Velocity, p.Position - centre) > 0), Is.True, "outward");
+            Assert.That(near.Average(p => p.Velocity.Length()), Is.GreaterThan(0.3), "about 2 m/s scaled by the falloff");
+            Assert.That(far.Max(p => p.Velocity.Length()), Is.LessThan(0.05), "untouched beyond the radius");
+        }
+
+        [Test]
+        public void AWavePushGivesARegionItsVelocity()
+        {
+            FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 8, columnsZ: 8);
+            using var solver = new FluidSolver(Gpu, scene);
+            var region = Bounds.FromMinMax(Vector3.Zero, new Vector3(0.06f, 0.2f, 0.2f));
+            solver.ApplyWave(region, new Vector3(1f, 0, 0));
+            solver.Substep(solver.TimeStepLimit * 0.01f);
+            var particles = new FluidParticle[solver.ParticleCount];
+            solver.ReadParticles(particles);
+            var inside = particles.Where(p => p.Position.X < 0.05f).ToArray();
+            var outside = particles.Where(p => p.Position.X > 0.12f).ToArray();
+            Assert.That(inside.Average(p => p.Velocity.X), Is.EqualTo(1.0).Within(0.05));
+            Assert.That(outside.Max(p => p.Velocity.Length()), Is.LessThan(0.05));
+        }
+    }
+}
