@@ -15,7 +15,9 @@ namespace Rivulet.Cli
             "usage: rivulet <command> [options]\n" +
             "  run <explosion|wave|dam-break|hydrostatic> [--particles N | --radius R] [--seconds S] [--substeps K]\n" +
             "      [--fps F] [--device D] [--out DIR] [--seed N] [--snapshots t1,t2,...] [--width W] [--height H] [--validation]\n" +
-            "                          simulate a scene; write frames, series.csv, summary.json, snapshots\n" +
+            "      [--render surface|points]\n" +
+            "                          simulate a scene; write frames (the package's surface passes, or CPU points), series.csv,\n" +
+            "                          summary.json, snapshots\n" +
             "  bench [--counts N1,N2,...] [--substeps K] [--warmup K] [--device D] [--out DIR]\n" +
             "                          per-kernel GPU timings, ms per substep and memory for a sweep of particle counts\n" +
             "  devices                 list the Vulkan devices\n" +

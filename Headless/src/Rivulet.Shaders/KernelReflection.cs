@@ -6,9 +6,10 @@ using System.Text.Json;
 namespace Rivulet.Shaders
 {
     /// <summary>
-    /// What spirv-cross --reflect says about one compiled kernel: group size, storage buffers, textures and
-    /// the members of the <c>$Global</c> uniform block, each with its binding and layout. The Vulkan host binds
-    /// by these names, as Unity's SetBuffer / SetFloat do.
+    /// What spirv-cross --reflect says about one compiled kernel or graphics stage: group size (compute only),
+    /// storage buffers, textures, samplers, the members of the <c>$Global</c> uniform block, each with its binding
+    /// and layout, and the stage's user outputs (a fragment stage's SV_Target locations). The Vulkan host binds
+    /// by these names, as Unity's SetBuffer / SetFloat / SetTexture do.
     /// </summary>
     public sealed class KernelReflection
     {
@@ -18,8 +19,10 @@ namespace Rivulet.Shaders
             IReadOnlyList<StorageBufferInfo> storageBuffers,
             UniformBlockInfo globals,
             IReadOnlyList<ResourceInfo> textures,
-            IReadOnlyList<ResourceInfo> samplers)
+            IReadOnlyList<ResourceInfo> samplers,
+            IReadOnlyList<StageOutputInfo> outputs = null)
         {
+            Outputs = outputs ?? System.Array.Empty<StageOutputInfo>();
             EntryPoint = entryPoint;
             GroupSize = groupSize;
             StorageBuffers = storageBuffers;
@@ -43,6 +46,9 @@ namespace Rivulet.Shaders
 
         public IReadOnlyList<ResourceInfo> Samplers { get; }
 
+        /// <summary>User-defined outputs with their locations (for a fragment stage: SV_Target0 is location 0...).</summary>
+        public IReadOnlyList<StageOutputInfo> Outputs { get; }
+
         public StorageBufferInfo StorageBuffer(string name) => StorageBuffers.FirstOrDefault(b => b.Name == name);
 
         public static KernelReflection Parse(string json)
@@ -50,7 +56,10 @@ namespace Rivulet.Shaders
             using JsonDocument document = JsonDocument.Parse(json);
             JsonElement root = document.RootElement;
             JsonElement entry = root.GetProperty("entryPoints")[0];
-            int[] size = entry.GetProperty("workgroup_size").EnumerateArray().Select(e => e.GetInt32()).ToArray();
+            // Only compute entry points have a workgroup size; graphics stages report (0, 0, 0).
+            int[] size = entry.TryGetProperty("workgroup_size", out JsonElement workgroup)
+                ? workgroup.EnumerateArray().Select(e => e.GetInt32()).ToArray()
+                : new[] { 0, 0, 0 };
             var types = root.TryGetProperty("types", out JsonElement t) ? t : default;
 
             var buffers = new List<StorageBufferInfo>();
@@ -84,7 +93,9 @@ namespace Rivulet.Shaders
             var textures = Array(root, "separate_images").Concat(Array(root, "images")).Concat(Array(root, "textures"))
                 .Select(Resource).ToArray();
             var samplers = Array(root, "separate_samplers").Select(Resource).ToArray();
-            return new KernelReflection(entry.GetProperty("name").GetString(), (size[0], size[1], size[2]), buffers, globals, textures, samplers);
+            var outputs = Array(root, "outputs").Select(o => new StageOutputInfo(
+                o.GetProperty("name").GetString(), o.GetProperty("type").GetString(), o.TryGetProperty("location", out JsonElement l) ? l.GetInt32() : -1)).ToArray();
+            return new KernelReflection(entry.GetProperty("name").GetString(), (size[0], size[1], size[2]), buffers, globals, textures, samplers, outputs);
         }
 
         static ResourceInfo Resource(JsonElement e) =>
@@ -109,6 +120,9 @@ namespace Rivulet.Shaders
     }
 
     public sealed record ResourceInfo(string Name, string Type, int Set, int Binding);
+
+    /// <summary>A stage output variable (not a built-in such as SV_Position or SV_Depth) and its location.</summary>
+    public sealed record StageOutputInfo(string Name, string Type, int Location);
 
     /// <summary>
     /// A type's layout in SPIR-V (std430 offsets) next to the tightly packed layout Unity's C# side writes

@@ -14,6 +14,12 @@ namespace Rivulet.UnityCheck
     /// </summary>
     public static class StubGenerator
     {
+        /// <summary>
+        /// Attribute classes whose index line shows neither their base (Attribute) nor [AttributeUsage]
+        /// (UnityEditor.CustomEditor reads "public class CustomEditor" there, yet is applied as [CustomEditor]).
+        /// </summary>
+        static readonly HashSet<string> AttributesListedWithoutBase = new HashSet<string>(StringComparer.Ordinal) { "UnityEditor.CustomEditor" };
+
         static readonly Regex TypeHeader = new(
             @"^(?<attributes>(\[[^\]]*\]\s*)*)(?<modifiers>((public|protected|internal|static|abstract|sealed|readonly|ref|unsafe)\s+)*)(?<kind>class|struct|interface|enum|delegate)\s+(?<rest>.*)$");
 
@@ -97,7 +103,8 @@ namespace Rivulet.UnityCheck
 
             string typeHeader = FilterBases(declaration.Signature, kind, allTypes);
             // The index drops bases it cannot see; an attribute class without one still derives from Attribute.
-            if (kind == "class" && header.Groups["attributes"].Value.Contains("AttributeUsage") && IndexOfTopLevel(typeHeader, " : ") < 0)
+            bool knownAttribute = header.Groups["attributes"].Value.Contains("AttributeUsage") || AttributesListedWithoutBase.Contains(type);
+            if (kind == "class" && knownAttribute && IndexOfTopLevel(typeHeader, " : ") < 0)
                 typeHeader += " : System.Attribute";
             output.AppendLine(indent + typeHeader);
             output.AppendLine(indent + "{");
@@ -111,10 +118,13 @@ namespace Rivulet.UnityCheck
             if (kind == "class" && !isStatic && list.All(x => x.Kind != "ctor"))
             {
                 // The index omits implicit constructors. An attribute class without declared ones has the implicit
-                // public one (attributes must be constructible to be applied); any other class gets an internal one,
-                // so the package cannot construct what Unity may not let it construct.
-                bool attribute = header.Groups["attributes"].Value.Contains("AttributeUsage") || bases.Contains("Attribute");
-                output.AppendLine($"{inner}{(attribute ? "public" : "internal")} {SimpleName(type)}() {{ }}");
+                // public one (attributes must be constructible to be applied); an unsealed class gets a protected
+                // one (subclasses such as custom Editors compile, `new` does not); a sealed one an internal one, so
+                // the package cannot construct what Unity may not let it construct.
+                bool attribute = knownAttribute || bases.Contains("Attribute");
+                bool isSealed = header.Groups["modifiers"].Value.Contains("sealed");
+                string access = attribute ? "public" : isSealed ? "internal" : "protected";
+                output.AppendLine($"{inner}{access} {SimpleName(type)}() {{ }}");
             }
             foreach (IndexMember member in list)
                 output.AppendLine(inner + Member(member, isInterface, isStruct));

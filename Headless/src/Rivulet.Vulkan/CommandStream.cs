@@ -13,7 +13,7 @@ namespace Rivulet.Vulkan
     /// copy of the uniform block, so later uniform changes never affect earlier dispatches.
     /// Recording allocates no managed memory.
     /// </summary>
-    sealed unsafe class CommandStream : IDisposable
+    sealed unsafe partial class CommandStream : IDisposable
     {
         const int MaxCommandsPerBatch = 2048;
         const int RingBytes = 4 << 20;
@@ -28,6 +28,9 @@ namespace Rivulet.Vulkan
         readonly string[] queryMarkers = new string[MaxCommandsPerBatch];
         readonly int ringAlignment;
         readonly double timestampPeriod;
+        // Shader stages that can touch storage buffers: compute, plus vertex and fragment on a graphics queue,
+        // so that draws join the same read/write ordering as dispatches (see Rendering/CommandStream.Rendering.cs).
+        readonly PipelineStageFlags shaderStages;
         CommandPool commandPool;
         CommandBuffer commandBuffer;
         Fence fence;
@@ -48,6 +51,8 @@ namespace Rivulet.Vulkan
             this.omitBarriers = omitBarriers;
             timestampPeriod = context.Properties.Limits.TimestampPeriod;
             ringAlignment = (int)Math.Max(64ul, context.Properties.Limits.MinUniformBufferOffsetAlignment);
+            shaderStages = PipelineStageFlags.ComputeShaderBit
+                | (context.QueueSupportsGraphics ? PipelineStageFlags.VertexShaderBit | PipelineStageFlags.FragmentShaderBit : 0);
 
             var poolInfo = new CommandPoolCreateInfo
             {
@@ -199,8 +204,8 @@ namespace Rivulet.Vulkan
                 recording = true;
             }
             if (!omitBarriers)
-                Barrier(PipelineStageFlags.ComputeShaderBit | PipelineStageFlags.TransferBit,
-                    PipelineStageFlags.ComputeShaderBit | PipelineStageFlags.DrawIndirectBit | PipelineStageFlags.TransferBit,
+                Barrier(shaderStages | PipelineStageFlags.TransferBit,
+                    shaderStages | PipelineStageFlags.DrawIndirectBit | PipelineStageFlags.TransferBit,
                     AccessFlags.ShaderWriteBit | AccessFlags.TransferWriteBit,
                     AccessFlags.ShaderReadBit | AccessFlags.ShaderWriteBit | AccessFlags.UniformReadBit | AccessFlags.IndirectCommandReadBit | AccessFlags.TransferReadBit | AccessFlags.TransferWriteBit);
             if (timing)
@@ -293,14 +298,17 @@ namespace Rivulet.Vulkan
 
         DescriptorPool CreateDescriptorPool()
         {
-            DescriptorPoolSize* sizes = stackalloc DescriptorPoolSize[2];
+            DescriptorPoolSize* sizes = stackalloc DescriptorPoolSize[4];
             sizes[0] = new DescriptorPoolSize(DescriptorType.StorageBuffer, SetsPerPool * 8);
             sizes[1] = new DescriptorPoolSize(DescriptorType.UniformBuffer, SetsPerPool);
+            // Textures and samplers of vertex/fragment stages (separate Texture2D and SamplerState, as Unity's HLSL).
+            sizes[2] = new DescriptorPoolSize(DescriptorType.SampledImage, SetsPerPool * 2);
+            sizes[3] = new DescriptorPoolSize(DescriptorType.Sampler, SetsPerPool * 2);
             var info = new DescriptorPoolCreateInfo
             {
                 SType = StructureType.DescriptorPoolCreateInfo,
                 MaxSets = SetsPerPool,
-                PoolSizeCount = 2,
+                PoolSizeCount = 4,
                 PPoolSizes = sizes,
             };
             VkCheck.Ok(vk.CreateDescriptorPool(context.Device, &info, null, out DescriptorPool pool), "vkCreateDescriptorPool");

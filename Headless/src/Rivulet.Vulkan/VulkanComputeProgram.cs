@@ -139,14 +139,7 @@ namespace Rivulet.Vulkan
             device.Stream.RecordDispatch(kernel, handles, offset, x, y, z, indirect, indirectOffset, device.CurrentMarker);
         }
 
-        static void WriteUniform(byte* destination, VulkanKernel.UniformSlot slot, in UniformValue value)
-        {
-            Matrix4x4 data = value.Data;
-            float* source = (float*)Unsafe.AsPointer(ref data);
-            if (slot.Kind == UniformKind.Matrix && !slot.Info.RowMajor)
-                throw new GpuException($"uniform '{slot.Info.Name}' is column-major in SPIR-V; the host uploads Unity's memory order only for row_major reflection.");
-            System.Buffer.MemoryCopy(source, destination, slot.Bytes, slot.Bytes);
-        }
+        static void WriteUniform(byte* destination, VulkanKernel.UniformSlot slot, in UniformValue value) => UniformValue.Write(destination, slot, value);
 
         void Set(int nameId, UniformKind kind, string setter, Matrix4x4 data)
         {

@@ -77,6 +77,7 @@ namespace Rivulet.Vulkan
                 Vk.GetPhysicalDeviceMemoryProperties(PhysicalDevice, out PhysicalDeviceMemoryProperties memory);
                 MemoryProperties = memory;
                 QueueFamily = ChooseQueueFamily();
+                QueueSupportsGraphics = FamilySupportsGraphics(QueueFamily);
                 Device = CreateDevice();
                 Objects.Created("VkDevice");
                 Vk.GetDeviceQueue(Device, QueueFamily, 0, out Queue queue);
@@ -102,6 +103,9 @@ namespace Rivulet.Vulkan
         public PhysicalDeviceMemoryProperties MemoryProperties { get; }
 
         public uint QueueFamily { get; }
+
+        /// <summary>Whether the chosen queue can also draw (needed by the offscreen renderer, not by dispatches).</summary>
+        public bool QueueSupportsGraphics { get; }
 
         public Device Device { get; }
 
@@ -274,6 +278,16 @@ namespace Rivulet.Vulkan
             return (uint)best;
         }
 
+        bool FamilySupportsGraphics(uint family)
+        {
+            uint count = 0;
+            Vk.GetPhysicalDeviceQueueFamilyProperties(PhysicalDevice, &count, null);
+            var families = new QueueFamilyProperties[count];
+            fixed (QueueFamilyProperties* p = families)
+                Vk.GetPhysicalDeviceQueueFamilyProperties(PhysicalDevice, &count, p);
+            return (families[family].QueueFlags & QueueFlags.GraphicsBit) != 0;
+        }
+
         Device CreateDevice()
         {
             float priority = 1f;
@@ -316,10 +330,19 @@ namespace Rivulet.Vulkan
             return extensions.Select(e => SilkMarshal.PtrToString((nint)e.ExtensionName)).ToHashSet();
         }
 
+        /// <summary>
+        /// Performance warnings that are not mistakes and are not recorded. A vertex stage writing an interpolant
+        /// its fragment stage does not read is legal and routine with Unity-style shaders (one vertex function
+        /// shared by several fragment functions); Unity's compilers strip it, glslang cannot see across stages.
+        /// </summary>
+        static readonly string[] IgnoredMessageIds = { "UNASSIGNED-CoreValidation-Shader-OutputNotConsumed" };
+
         static uint OnValidationMessage(DebugUtilsMessageSeverityFlagsEXT severity, DebugUtilsMessageTypeFlagsEXT types, DebugUtilsMessengerCallbackDataEXT* data, void* userData)
         {
             var log = (ValidationLog)GCHandle.FromIntPtr((IntPtr)userData).Target!;
             string id = data->PMessageIdName == null ? "" : SilkMarshal.PtrToString((nint)data->PMessageIdName);
+            if ((types & DebugUtilsMessageTypeFlagsEXT.PerformanceBitExt) != 0 && Array.IndexOf(IgnoredMessageIds, id) >= 0)
+                return Vk.False;
             string message = SilkMarshal.PtrToString((nint)data->PMessage);
             log.Add($"[{severity}] {id}: {message}");
             return Vk.False;

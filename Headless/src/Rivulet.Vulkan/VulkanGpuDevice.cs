@@ -12,7 +12,7 @@ namespace Rivulet.Vulkan
     /// bound by reflected names, dispatched in order with barriers between them, optionally timed and run
     /// under the validation layer. This is how every kernel of the package runs outside Unity.
     /// </summary>
-    public sealed unsafe class VulkanGpuDevice : IGpuDevice
+    public sealed unsafe partial class VulkanGpuDevice : IGpuDevice
     {
         public const string DebugCountersName = "_RivuletDebugCounters";
         const int DebugCounterSlots = 4;
@@ -204,6 +204,7 @@ namespace Rivulet.Vulkan
             foreach (VulkanComputeProgram program in programs.Values)
                 program.Dispose();
             programs.Clear();
+            DisposeRendering();
             Stream.Dispose();
             disposed = true;
             Context.Dispose();

@@ -9,8 +9,8 @@ namespace Rivulet.Cli.Output
     /// <summary>
     /// Renders read-back particles headlessly from a fixed camera: each particle a shaded sphere impostor sized by
     /// perspective, coloured by speed (blue at rest to white at the colour scale's top) and dimmed with distance;
-    /// obstacles' boundary particles grey; the container's edges as lines. Readable, not art: the package's own
-    /// screen-space renderer replaces it once it runs here.
+    /// obstacles' boundary particles grey; the container's edges as lines. Readable, not art: `--render points`;
+    /// the default frames come from the package's own surface passes (SurfaceFrameRenderer).
     /// </summary>
     public sealed class FrameRenderer
     {
@@ -23,14 +23,32 @@ namespace Rivulet.Cli.Output
         {
             canvas = new Canvas(width, height, (18, 20, 26));
             this.container = container;
-            Vector3 target = container.Center;
-            float radius = container.Size.Length() * 0.5f;
-            const float fieldOfView = 40f * MathF.PI / 180f;
-            forward = Vector3.Normalize(viewDirection);
-            eye = target - forward * (radius / MathF.Sin(fieldOfView / 2f) * 0.8f);
+            (eye, Vector3 target) = Framing(container, viewDirection);
+            forward = Vector3.Normalize(target - eye);
             right = Vector3.Normalize(Vector3.Cross(forward, Vector3.UnitY));
             up = Vector3.Cross(right, forward);
-            focal = height / 2f / MathF.Tan(fieldOfView / 2f);
+            focal = height / 2f / MathF.Tan(FieldOfView / 2f);
+        }
+
+        /// <summary>Vertical field of view of the runner's camera (radians).</summary>
+        public const float FieldOfView = 40f * MathF.PI / 180f;
+
+        /// <summary>The runner's camera: looking along <paramref name="viewDirection"/> at the container's centre, far enough to frame it.</summary>
+        public static (Vector3 Eye, Vector3 Target) Framing(Bounds container, Vector3 viewDirection)
+        {
+            Vector3 target = container.Center;
+            float radius = container.Size.Length() * 0.5f;
+            Vector3 eye = target - Vector3.Normalize(viewDirection) * (radius / MathF.Sin(FieldOfView / 2f) * 0.8f);
+            return (eye, target);
+        }
+
+        /// <summary>Draws the container's edges and the caption over an RGB image (the surface renderer's frame).</summary>
+        public byte[] Overlay(byte[] rgb, string caption)
+        {
+            Buffer.BlockCopy(rgb, 0, canvas.Pixels, 0, Math.Min(rgb.Length, canvas.Pixels.Length));
+            DrawBox(container, (90, 96, 110));
+            canvas.Text(8, 8, caption, (220, 224, 232), 2);
+            return canvas.Pixels;
         }
 
         public int Width => canvas.Width;

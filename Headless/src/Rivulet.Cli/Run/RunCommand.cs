@@ -7,6 +7,7 @@ using System.Numerics;
 using System.Text;
 using System.Text.Json;
 using Rivulet.Cli.Output;
+using Rivulet.Cli.Rendering;
 using Rivulet.Cli.Scenes;
 using Rivulet.Core.Analysis;
 using Rivulet.Core.Gpu;
@@ -47,12 +48,15 @@ namespace Rivulet.Cli.Run
             int width = options.Int("--width", 960, 64, 4096), height = options.Int("--height", 540, 64, 4096);
             double[] snapshotTimes = ParseTimes(options.Text("--snapshots", null), seconds);
             bool validation = options.Flag("--validation");
+            string render = options.Text("--render", "surface");
+            if (render != "surface" && render != "points")
+                throw new UsageException($"--render takes surface (the package's screen-space passes) or points (CPU sphere splats), not '{render}'.");
             options.ThrowIfUnused();
 
             string staging = PrepareOutput(outputFolder);
             try
             {
-                var summary = Simulate(scene, particles, (float)radius, seconds, substeps, fps, device, seed, width, height, snapshotTimes, validation, staging, errors);
+                var summary = Simulate(scene, particles, (float)radius, seconds, substeps, fps, device, seed, width, height, snapshotTimes, validation, render == "surface", staging, errors);
                 if (Directory.Exists(outputFolder))
                     Directory.Delete(outputFolder, true);
                 Directory.Move(staging, outputFolder);
@@ -117,7 +121,7 @@ namespace Rivulet.Cli.Run
         }
 
         static Summary Simulate(RunnerScene scene, int particles, float radius, double seconds, int maxSubsteps, double fps, string device, int seed,
-            int width, int height, double[] snapshotTimes, bool validation, string folder, TextWriter errors)
+            int width, int height, double[] snapshotTimes, bool validation, bool surfaceFrames, string folder, TextWriter errors)
         {
             FluidScene setup = scene.Build(particles, radius);
             setup.Parameters.MaxSubstepsPerFrame = maxSubsteps;
@@ -133,6 +137,7 @@ namespace Rivulet.Cli.Run
             var series = new StringBuilder(SeriesColumns + "\n");
             float mass = solver.Parameters.ParticleMass, rest = solver.Parameters.RestDensity;
             var renderer = new FrameRenderer(width, height, setup.Container, scene.ViewDirection);
+            using SurfaceFrameRenderer surface = surfaceFrames ? new SurfaceFrameRenderer(gpu, width, height, setup.Container, scene.ViewDirection, solver.ParticleCount) : null;
             int threshold = 0;
             var fronts = new List<(double T, double Z)>();
             float g = solver.Parameters.Gravity.Length();
@@ -174,11 +179,20 @@ namespace Rivulet.Cli.Run
                 series.Append(string.Create(CultureInfo.InvariantCulture,
                     $"{solver.SimulatedTime:F5},{solver.SubstepCount},{kinetic:E5},{meanError:E5},{maxError:E5},{stats.NeighbourOverflows},{stats.Escapes},{front}\n"));
 
-                int obstacleCount = solver.Obstacles.SampleCount;
-                if (obstacleCount > 0)
-                    solver.Boundary.GetData(boundary, 0, 0, solver.StaticBoundaryCount + obstacleCount);
-                byte[] pixels = renderer.Render(state, solver.ParticleCount, boundary.Skip(solver.StaticBoundaryCount).ToArray(), obstacleCount,
-                    solver.Parameters.ParticleRadius, scene.SpeedScale, $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}");
+                string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}";
+                byte[] pixels;
+                if (surface != null)
+                {
+                    pixels = surface.Render(solver, caption);
+                }
+                else
+                {
+                    int obstacleCount = solver.Obstacles.SampleCount;
+                    if (obstacleCount > 0)
+                        solver.Boundary.GetData(boundary, 0, 0, solver.StaticBoundaryCount + obstacleCount);
+                    pixels = renderer.Render(state, solver.ParticleCount, boundary.Skip(solver.StaticBoundaryCount).ToArray(), obstacleCount,
+                        solver.Parameters.ParticleRadius, scene.SpeedScale, caption);
+                }
                 PngWriter.Write(Path.Combine(folder, "frames", $"frame_{frame:D4}.png"), renderer.Width, renderer.Height, pixels);
                 while (nextSnapshot < snapshotTimes.Length && solver.SimulatedTime >= snapshotTimes[nextSnapshot] - 1e-9)
                 {

@@ -42,7 +42,7 @@ namespace Rivulet.Gpu
 
         public void SetVector(int nameId, System.Numerics.Vector4 value) => shader.SetVector(nameId, new Vector4(value.X, value.Y, value.Z, value.W));
 
-        public void SetMatrix(int nameId, System.Numerics.Matrix4x4 value) => shader.SetMatrix(nameId, ToUnity(value));
+        public void SetMatrix(int nameId, System.Numerics.Matrix4x4 value) => shader.SetMatrix(nameId, value.ToUnity());
 
         public void SetKeyword(string keyword, bool enabled)
         {
@@ -56,19 +56,5 @@ namespace Rivulet.Gpu
 
         public void DispatchIndirect(int kernel, IGpuBuffer arguments, int byteOffset) =>
             shader.DispatchIndirect(kernel, ((UnityGpuBuffer)arguments).Buffer, (uint)byteOffset);
-
-        /// <summary>
-        /// System.Numerics matrices use row vectors (p' = p M); Unity's use column vectors (p' = M p), so the
-        /// Unity matrix is the transpose: element (row r, column c) of Unity's is M[c+1][r+1] of the Numerics one.
-        /// </summary>
-        public static Matrix4x4 ToUnity(System.Numerics.Matrix4x4 m)
-        {
-            var unity = new Matrix4x4();
-            unity.m00 = m.M11; unity.m01 = m.M21; unity.m02 = m.M31; unity.m03 = m.M41;
-            unity.m10 = m.M12; unity.m11 = m.M22; unity.m12 = m.M32; unity.m13 = m.M42;
-            unity.m20 = m.M13; unity.m21 = m.M23; unity.m22 = m.M33; unity.m23 = m.M43;
-            unity.m30 = m.M14; unity.m31 = m.M24; unity.m32 = m.M34; unity.m33 = m.M44;
-            return unity;
-        }
     }
 }

@@ -42,6 +42,18 @@ namespace Rivulet.Gpu
         /// <summary>Buffers still alive; zero after the simulation that owned them was disposed.</summary>
         public int LiveBufferCount => buffers.Count;
 
+        /// <summary>Bytes held by the live buffers (what the inspector reports as GPU memory).</summary>
+        public long AllocatedBytes
+        {
+            get
+            {
+                long total = 0;
+                foreach (UnityGpuBuffer buffer in buffers)
+                    total += (long)buffer.Count * buffer.Stride;
+                return total;
+            }
+        }
+
         public int PropertyToId(string name) => Shader.PropertyToID(name);
 
         public IGpuBuffer CreateBuffer(string name, GpuBufferType type, int count, int stride)

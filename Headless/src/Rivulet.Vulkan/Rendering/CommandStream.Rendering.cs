@@ -1,0 +1,210 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+using Silk.NET.Vulkan;
+
+namespace Rivulet.Vulkan
+{
+    /// <summary>
+    /// The rendering half of the command stream: draws, image clears, uploads and readbacks, recorded into the
+    /// same command buffer as dispatches and in issue order. Every command starts with the stream's memory
+    /// barrier (which on a graphics queue covers compute/transfer writes → vertex/fragment storage and uniform
+    /// reads, and vertex/fragment reads → later compute/transfer writes), and each image gets an image barrier
+    /// from its last use to the next (<see cref="ImageUse"/>) with the layout change.
+    /// </summary>
+    sealed unsafe partial class CommandStream
+    {
+        /// <summary>Alignment of uniform blocks in the ring; a draw reserves its two blocks together at this spacing.</summary>
+        public int UniformAlignment => ringAlignment;
+
+        /// <summary>Zeroes a new target so that a draw that loads it sees defined contents.</summary>
+        public void RecordImageClear(VulkanRenderTarget target)
+        {
+            EnsureRoomForCommand();
+            BeginCommand("ClearRenderTarget", null);
+            UseImage(target, ImageUse.TransferWrite);
+            var range = new ImageSubresourceRange(target.Format.Aspect(), 0, 1, 0, 1);
+            if (target.Format.IsDepth())
+            {
+                var value = new ClearDepthStencilValue(0f, 0);
+                vk.CmdClearDepthStencilImage(commandBuffer, target.Image, ImageUse.TransferWrite.Layout(), &value, 1, &range);
+            }
+            else
+            {
+                var value = new ClearColorValue(0f, 0f, 0f, 0f);
+                vk.CmdClearColorImage(commandBuffer, target.Image, ImageUse.TransferWrite.Layout(), &value, 1, &range);
+            }
+            EndCommand();
+        }
+
+        /// <summary>Copies the staging buffer (already filled by the host) into the image.</summary>
+        public void RecordImageUpload(VulkanRenderTarget target, VulkanBuffer staging)
+        {
+            EnsureRoomForCommand();
+            BeginCommand("UploadRenderTarget", null);
+            UseImage(target, ImageUse.TransferWrite);
+            BufferImageCopy region = WholeImage(target);
+            vk.CmdCopyBufferToImage(commandBuffer, staging.Handle, target.Image, ImageUse.TransferWrite.Layout(), 1, &region);
+            EndCommand();
+        }
+
+        /// <summary>Copies the image into the staging buffer; the host reads it after the next WaitForPendingWork.</summary>
+        public void RecordImageReadback(VulkanRenderTarget target, VulkanBuffer staging)
+        {
+            EnsureRoomForCommand();
+            BeginCommand("ReadRenderTarget", null);
+            UseImage(target, ImageUse.TransferRead);
+            BufferImageCopy region = WholeImage(target);
+            vk.CmdCopyImageToBuffer(commandBuffer, target.Image, ImageUse.TransferRead.Layout(), staging.Handle, 1, &region);
+            EndCommand();
+        }
+
+        /// <summary>
+        /// Records one draw. <see cref="ReserveUniforms"/>, called just before, made room for it in the batch and
+        /// returned <paramref name="uniformOffset"/>: the vertex block there, the fragment block
+        /// <paramref name="fragmentUniformDelta"/> bytes later. The program's stages hold the resolved handles.
+        /// </summary>
+        public void RecordDraw(VulkanGraphicsProgram program, Pipeline pipeline, RenderPass pass, Framebuffer framebuffer,
+            IReadOnlyList<VulkanRenderTarget> colour, VulkanRenderTarget depth, int uniformOffset, int fragmentUniformDelta,
+            int vertexCount, int instanceCount, Vector4? clearColour, float? clearDepth, string marker)
+        {
+            BeginCommand(program.Name, marker);
+
+            // Image barriers must come before the render pass begins.
+            TransitionSampledTextures(program, program.Vertex);
+            TransitionSampledTextures(program, program.Fragment);
+            for (int i = 0; i < colour.Count; i++)
+                UseImage(colour[i], ImageUse.ColourAttachment);
+            if (depth != null)
+                UseImage(depth, ImageUse.DepthAttachment);
+
+            DescriptorSet vertexSet = WriteStageSet(program.Vertex, uniformOffset);
+            DescriptorSet fragmentSet = WriteStageSet(program.Fragment, uniformOffset + fragmentUniformDelta);
+
+            VulkanRenderTarget first = colour.Count > 0 ? colour[0] : depth;
+            ClearValue* clears = stackalloc ClearValue[AttachmentLayout.MaxColourTargets + 1];
+            Vector4 c = clearColour ?? Vector4.Zero;
+            for (int i = 0; i < colour.Count; i++)
+                clears[i] = new ClearValue(new ClearColorValue(c.X, c.Y, c.Z, c.W));
+            if (depth != null)
+                clears[colour.Count] = new ClearValue(depthStencil: new ClearDepthStencilValue(clearDepth ?? 0f, 0));
+            var begin = new RenderPassBeginInfo
+            {
+                SType = StructureType.RenderPassBeginInfo,
+                RenderPass = pass,
+                Framebuffer = framebuffer,
+                RenderArea = new Rect2D(new Offset2D(0, 0), new Extent2D((uint)first.Width, (uint)first.Height)),
+                ClearValueCount = (uint)(colour.Count + (depth != null ? 1 : 0)),
+                PClearValues = clears,
+            };
+            vk.CmdBeginRenderPass(commandBuffer, &begin, SubpassContents.Inline);
+            vk.CmdBindPipeline(commandBuffer, PipelineBindPoint.Graphics, pipeline);
+            var viewport = new Viewport(0, 0, first.Width, first.Height, 0f, 1f);
+            vk.CmdSetViewport(commandBuffer, 0, 1, &viewport);
+            var scissor = begin.RenderArea;
+            vk.CmdSetScissor(commandBuffer, 0, 1, &scissor);
+            if (vertexSet.Handle != 0)
+                vk.CmdBindDescriptorSets(commandBuffer, PipelineBindPoint.Graphics, program.PipelineLayout, (uint)program.Vertex.Set, 1, &vertexSet, 0, null);
+            if (fragmentSet.Handle != 0)
+                vk.CmdBindDescriptorSets(commandBuffer, PipelineBindPoint.Graphics, program.PipelineLayout, (uint)program.Fragment.Set, 1, &fragmentSet, 0, null);
+            if (vertexCount > 0)
+                vk.CmdDraw(commandBuffer, (uint)vertexCount, (uint)instanceCount, 0, 0);
+            vk.CmdEndRenderPass(commandBuffer);
+            EndCommand();
+        }
+
+        void TransitionSampledTextures(VulkanGraphicsProgram program, GraphicsStage stage)
+        {
+            for (int i = 0; i < stage.Textures.Length; i++)
+                UseImage(program.TextureAt(stage, i), ImageUse.Sampled);
+        }
+
+        /// <summary>A descriptor set with the stage's buffers, uniform block, textures and samplers; none if it has no resources.</summary>
+        DescriptorSet WriteStageSet(GraphicsStage stage, int uniformOffset)
+        {
+            int count = stage.BindingCount;
+            if (count == 0)
+                return default;
+            DescriptorSet set = AllocateSet(stage.SetLayout);
+            DescriptorBufferInfo* bufferInfos = stackalloc DescriptorBufferInfo[count];
+            DescriptorImageInfo* imageInfos = stackalloc DescriptorImageInfo[count];
+            WriteDescriptorSet* writes = stackalloc WriteDescriptorSet[count];
+            int n = 0;
+            for (int i = 0; i < stage.Buffers.Length; i++, n++)
+            {
+                bufferInfos[n] = new DescriptorBufferInfo(stage.BufferHandles[i], 0, Vk.WholeSize);
+                writes[n] = Write(set, stage.Buffers[i].Info.Binding, DescriptorType.StorageBuffer, &bufferInfos[n], null);
+            }
+            if (stage.UniformBinding >= 0)
+            {
+                bufferInfos[n] = new DescriptorBufferInfo(ringBuffer, (ulong)uniformOffset, (ulong)stage.UniformBlockSize);
+                writes[n] = Write(set, stage.UniformBinding, DescriptorType.UniformBuffer, &bufferInfos[n], null);
+                n++;
+            }
+            for (int i = 0; i < stage.Textures.Length; i++, n++)
+            {
+                imageInfos[n] = new DescriptorImageInfo(default, stage.TextureViews[i], ImageUse.Sampled.Layout());
+                writes[n] = Write(set, stage.Textures[i].Info.Binding, DescriptorType.SampledImage, null, &imageInfos[n]);
+            }
+            for (int i = 0; i < stage.Samplers.Length; i++, n++)
+            {
+                imageInfos[n] = new DescriptorImageInfo(stage.SamplerHandles[i], default, ImageLayout.Undefined);
+                writes[n] = Write(set, stage.Samplers[i].Info.Binding, DescriptorType.Sampler, null, &imageInfos[n]);
+            }
+            vk.UpdateDescriptorSets(context.Device, (uint)n, writes, 0, null);
+            return set;
+        }
+
+        static WriteDescriptorSet Write(DescriptorSet set, int binding, DescriptorType type, DescriptorBufferInfo* buffer, DescriptorImageInfo* image) => new()
+        {
+            SType = StructureType.WriteDescriptorSet,
+            DstSet = set,
+            DstBinding = (uint)binding,
+            DescriptorCount = 1,
+            DescriptorType = type,
+            PBufferInfo = buffer,
+            PImageInfo = image,
+        };
+
+        /// <summary>
+        /// Orders <paramref name="next"/> after the target's last use, with the layout change. Two reads in the
+        /// same layout need nothing; everything else (write after anything, read after write, a layout change) does.
+        /// </summary>
+        void UseImage(VulkanRenderTarget target, ImageUse next)
+        {
+            ImageUse last = target.LastUse;
+            if (last == next && next.IsReadOnly())
+                return;
+            var barrier = new ImageMemoryBarrier
+            {
+                SType = StructureType.ImageMemoryBarrier,
+                SrcAccessMask = last.IsReadOnly() ? 0 : last.Access(),
+                DstAccessMask = next.Access(),
+                OldLayout = last.Layout(),
+                NewLayout = next.Layout(),
+                SrcQueueFamilyIndex = Vk.QueueFamilyIgnored,
+                DstQueueFamilyIndex = Vk.QueueFamilyIgnored,
+                Image = target.Image,
+                SubresourceRange = new ImageSubresourceRange(target.Format.Aspect(), 0, 1, 0, 1),
+            };
+            vk.CmdPipelineBarrier(commandBuffer, last.Stages(), next.Stages(), 0, 0, null, 0, null, 1, &barrier);
+            target.LastUse = next;
+        }
+
+        static BufferImageCopy WholeImage(VulkanRenderTarget target) => new()
+        {
+            BufferOffset = 0,
+            BufferRowLength = 0,
+            BufferImageHeight = 0,
+            ImageSubresource = new ImageSubresourceLayers(target.Format.Aspect(), 0, 0, 1),
+            ImageOffset = new Offset3D(0, 0, 0),
+            ImageExtent = new Extent3D((uint)target.Width, (uint)target.Height, 1),
+        };
+
+        void EnsureRoomForCommand()
+        {
+            if (commands >= MaxCommandsPerBatch)
+                WaitForPendingWork();
+        }
+    }
+}

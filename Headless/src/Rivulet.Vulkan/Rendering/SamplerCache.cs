@@ -1,0 +1,50 @@
+using System;
+using Silk.NET.Vulkan;
+
+namespace Rivulet.Vulkan
+{
+    /// <summary>One VkSampler per <see cref="TextureFilter"/> (clamp-to-edge, single mip level), made on first use.</summary>
+    sealed unsafe class SamplerCache : IDisposable
+    {
+        readonly VulkanContext context;
+        readonly Sampler[] samplers = new Sampler[2];
+
+        public SamplerCache(VulkanContext context) => this.context = context;
+
+        public Sampler Get(TextureFilter filter)
+        {
+            ref Sampler sampler = ref samplers[(int)filter];
+            if (sampler.Handle != 0)
+                return sampler;
+            Filter vkFilter = filter == TextureFilter.Bilinear ? Filter.Linear : Filter.Nearest;
+            var info = new SamplerCreateInfo
+            {
+                SType = StructureType.SamplerCreateInfo,
+                MagFilter = vkFilter,
+                MinFilter = vkFilter,
+                MipmapMode = SamplerMipmapMode.Nearest,
+                AddressModeU = SamplerAddressMode.ClampToEdge,
+                AddressModeV = SamplerAddressMode.ClampToEdge,
+                AddressModeW = SamplerAddressMode.ClampToEdge,
+                MinLod = 0,
+                MaxLod = 0,
+                BorderColor = BorderColor.FloatTransparentBlack,
+            };
+            VkCheck.Ok(context.Vk.CreateSampler(context.Device, &info, null, out sampler), $"vkCreateSampler ({filter})");
+            context.Objects.Created("VkSampler");
+            return sampler;
+        }
+
+        public void Dispose()
+        {
+            for (int i = 0; i < samplers.Length; i++)
+            {
+                if (samplers[i].Handle == 0)
+                    continue;
+                context.Vk.DestroySampler(context.Device, samplers[i], null);
+                context.Objects.Destroyed("VkSampler");
+                samplers[i] = default;
+            }
+        }
+    }
+}

@@ -1,0 +1,180 @@
+using System;
+using Rivulet.Core.Gpu;
+using Silk.NET.Vulkan;
+
+namespace Rivulet.Vulkan
+{
+    /// <summary>
+    /// An offscreen image the renderer draws into (as a colour attachment, or the depth attachment for
+    /// <see cref="RenderTargetFormat.Depth32Float"/>) and samples in later draws. The host can upload and read
+    /// it back; both go through a host-visible staging buffer and are ordered with draws and dispatches.
+    /// A new target holds zeros. Pixels are row-major with row 0 at the top of the framebuffer (Vulkan's
+    /// y-down framebuffer), channels interleaved.
+    /// </summary>
+    public sealed unsafe class VulkanRenderTarget : IDisposable
+    {
+        readonly VulkanGpuDevice owner;
+        readonly VulkanContext context;
+        Image image;
+        DeviceMemory memory;
+        ImageView view;
+        VulkanBuffer staging;
+
+        internal VulkanRenderTarget(VulkanGpuDevice owner, string name, int width, int height, RenderTargetFormat format)
+        {
+            if (string.IsNullOrEmpty(name))
+                throw new GpuException("A render target needs a name.");
+            if (!Enum.IsDefined(format))
+                throw new GpuException($"Render target '{name}': unknown format {format}.");
+            uint max = owner.Context.Properties.Limits.MaxFramebufferWidth;
+            if (width < 1 || height < 1 || width > max || height > owner.Context.Properties.Limits.MaxFramebufferHeight)
+                throw new GpuException($"Render target '{name}': size {width}x{height} must be within 1..{max} in each dimension.");
+
+            this.owner = owner;
+            context = owner.Context;
+            Name = name;
+            Width = width;
+            Height = height;
+            Format = format;
+            RequireFeatures(FormatFeatureFlags.SampledImageBit | FormatFeatureFlags.TransferSrcBit | FormatFeatureFlags.TransferDstBit
+                | (format.IsDepth() ? FormatFeatureFlags.DepthStencilAttachmentBit : FormatFeatureFlags.ColorAttachmentBit), "be an attachment, sampled and copied");
+
+            Vk vk = context.Vk;
+            var info = new ImageCreateInfo
+            {
+                SType = StructureType.ImageCreateInfo,
+                ImageType = ImageType.Type2D,
+                Format = format.VkFormat(),
+                Extent = new Extent3D((uint)width, (uint)height, 1),
+                MipLevels = 1,
+                ArrayLayers = 1,
+                Samples = SampleCountFlags.Count1Bit,
+                Tiling = ImageTiling.Optimal,
+                Usage = ImageUsageFlags.SampledBit | ImageUsageFlags.TransferSrcBit | ImageUsageFlags.TransferDstBit
+                        | (format.IsDepth() ? ImageUsageFlags.DepthStencilAttachmentBit : ImageUsageFlags.ColorAttachmentBit),
+                SharingMode = SharingMode.Exclusive,
+                InitialLayout = ImageLayout.Undefined,
+            };
+            VkCheck.Ok(vk.CreateImage(context.Device, &info, null, out image), $"vkCreateImage '{name}'");
+            context.Objects.Created("VkImage");
+            try
+            {
+                vk.GetImageMemoryRequirements(context.Device, image, out MemoryRequirements requirements);
+                var allocate = new MemoryAllocateInfo
+                {
+                    SType = StructureType.MemoryAllocateInfo,
+                    AllocationSize = requirements.Size,
+                    MemoryTypeIndex = context.FindMemoryType(requirements.MemoryTypeBits, 0, MemoryPropertyFlags.DeviceLocalBit),
+                };
+                VkCheck.Ok(vk.AllocateMemory(context.Device, &allocate, null, out memory), $"vkAllocateMemory for render target '{name}'");
+                context.Objects.Created("VkDeviceMemory");
+                VkCheck.Ok(vk.BindImageMemory(context.Device, image, memory, 0), "vkBindImageMemory");
+
+                var viewInfo = new ImageViewCreateInfo
+                {
+                    SType = StructureType.ImageViewCreateInfo,
+                    Image = image,
+                    ViewType = ImageViewType.Type2D,
+                    Format = format.VkFormat(),
+                    SubresourceRange = new ImageSubresourceRange(format.Aspect(), 0, 1, 0, 1),
+                };
+                VkCheck.Ok(vk.CreateImageView(context.Device, &viewInfo, null, out view), $"vkCreateImageView '{name}'");
+                context.Objects.Created("VkImageView");
+            }
+            catch
+            {
+                Dispose();
+                throw;
+            }
+        }
+
+        public string Name { get; }
+
+        public int Width { get; }
+
+        public int Height { get; }
+
+        public RenderTargetFormat Format { get; }
+
+        public bool IsDisposed => image.Handle == 0;
+
+        internal Image Image => image;
+
+        internal ImageView View => view;
+
+        /// <summary>The last use recorded on the GPU timeline; the next use waits for it with an image barrier.</summary>
+        internal ImageUse LastUse { get; set; } = ImageUse.None;
+
+        internal int PixelFloats => Width * Height * Format.Channels();
+
+        /// <summary>Replaces every pixel; <paramref name="pixels"/> holds Width*Height*channels floats (Unorm values 0..1).</summary>
+        public void Upload(float[] pixels)
+        {
+            ThrowIfDisposed("Upload");
+            if (pixels == null)
+                throw new ArgumentNullException(nameof(pixels));
+            if (pixels.Length != PixelFloats)
+                throw new GpuException($"Upload to '{Name}' ({Width}x{Height} {Format}): needs {PixelFloats} floats ({Format.Channels()} per pixel), got {pixels.Length}.");
+            uint[] words = PixelConversion.ToWords(pixels, Format);
+            Staging().SetData(words, 0, 0, words.Length); // waits for pending GPU work first, as SetData always does
+            owner.Stream.RecordImageUpload(this, staging);
+        }
+
+        /// <summary>Every pixel, after all draws and dispatches issued so far; row 0 is the framebuffer's top row.</summary>
+        public float[] ReadPixels()
+        {
+            ThrowIfDisposed("ReadPixels");
+            VulkanBuffer buffer = Staging();
+            owner.Stream.RecordImageReadback(this, buffer);
+            var words = new uint[buffer.Count];
+            buffer.GetData(words, 0, 0, words.Length); // submits and waits
+            return PixelConversion.FromWords(words, Format);
+        }
+
+        internal void RequireFeatures(FormatFeatureFlags features, string purpose)
+        {
+            context.Vk.GetPhysicalDeviceFormatProperties(context.PhysicalDevice, Format.VkFormat(), out FormatProperties properties);
+            if ((properties.OptimalTilingFeatures & features) != features)
+                throw new GpuException($"Render target '{Name}': device '{context.DeviceName}' cannot let {Format} {purpose} (has {properties.OptimalTilingFeatures}, needs {features}).");
+        }
+
+        internal void ThrowIfDisposed(string what)
+        {
+            if (IsDisposed)
+                throw new ObjectDisposedException(Name, $"{what} on render target '{Name}' after it was released.");
+        }
+
+        VulkanBuffer Staging() =>
+            staging ??= new VulkanBuffer(owner, Name + " (staging)", GpuBufferType.Structured, Width * Height * Format.BytesPerPixel() / 4, 4);
+
+        public void Dispose()
+        {
+            if (IsDisposed && memory.Handle == 0)
+                return;
+            owner.Release(this); // waits for pending work and forgets framebuffers that use this target
+            Vk vk = context.Vk;
+            staging?.Dispose();
+            staging = null;
+            if (view.Handle != 0)
+            {
+                vk.DestroyImageView(context.Device, view, null);
+                context.Objects.Destroyed("VkImageView");
+                view = default;
+            }
+            if (image.Handle != 0)
+            {
+                vk.DestroyImage(context.Device, image, null);
+                context.Objects.Destroyed("VkImage");
+                image = default;
+            }
+            if (memory.Handle != 0)
+            {
+                vk.FreeMemory(context.Device, memory, null);
+                context.Objects.Destroyed("VkDeviceMemory");
+                memory = default;
+            }
+        }
+
+        public override string ToString() => $"'{Name}' ({Width}x{Height} {Format})";
+    }
+}

@@ -1,0 +1,90 @@
+using System;
+using System.Collections.Generic;
+using System.Numerics;
+
+namespace Rivulet.Core.Rendering
+{
+    /// <summary>
+    /// How the screen-space surface looks and what it costs. Lengths that scale with the fluid are given in
+    /// sprite radii, so one set of values suits a bathtub and a lake. All values may change between frames.
+    /// </summary>
+    public sealed class SurfaceSettings
+    {
+        /// <summary>Colour of the fluid where it is thick (_Color); alpha is unused.</summary>
+        public Vector4 Color { get; set; } = new Vector4(0.10f, 0.35f, 0.60f, 1f);
+
+        /// <summary>
+        /// _TransVal, 0..1: the fraction of the scene's light that passes through <see cref="ReferenceThickness"/>
+        /// of fluid (Beer-Lambert, exp(-k T) with k = -ln(_TransVal) / ReferenceThickness). 1 is perfectly clear.
+        /// </summary>
+        public float Transparency { get; set; } = 0.5f;
+
+        /// <summary>The thickness (m) that <see cref="Transparency"/> refers to.</summary>
+        public float ReferenceThickness { get; set; } = 0.1f;
+
+        /// <summary>Refraction strength gamma: screen-uv offset per metre of thickness along the normal's xy.</summary>
+        public float Refraction { get; set; } = 0.05f;
+
+        /// <summary>Drawn sphere radius in particle radii; above 1 closes the gaps between neighbours.</summary>
+        public float SpriteScale { get; set; } = 1.5f;
+
+        /// <summary>Thickness (in sprite radii) over which the silhouette fades in: soft edges.</summary>
+        public float EdgeThicknessRadii { get; set; } = 1f;
+
+        /// <summary>Resolution of the depth, thickness and normal passes relative to the camera (0.5 on phones).</summary>
+        public float ResolutionScale { get; set; } = 0.5f;
+
+        /// <summary>Taps on each side of the separable bilateral filter (0 disables smoothing).</summary>
+        public int SmoothingTaps { get; set; } = 5;
+
+        /// <summary>Spatial sigma of the bilateral filter, in texels of the depth target.</summary>
+        public float SmoothingSigma { get; set; } = 2.5f;
+
+        /// <summary>Range sigma of the bilateral filter in sprite radii: depth jumps well above it are kept as edges.</summary>
+        public float DepthFalloffRadii { get; set; } = 2f;
+
+        /// <summary>Horizontal + vertical filter pairs per frame.</summary>
+        public int SmoothingIterations { get; set; } = 1;
+
+        /// <summary>Colour the surface reflects (sky or reflection probe average).</summary>
+        public Vector4 ReflectionColor { get; set; } = new Vector4(0.75f, 0.85f, 1f, 1f);
+
+        /// <summary>Colour of the main light's highlight (0 disables it).</summary>
+        public Vector4 LightColor { get; set; } = new Vector4(1f, 1f, 1f, 1f);
+
+        /// <summary>Blinn-Phong exponent of the highlight.</summary>
+        public float Shininess { get; set; } = 200f;
+
+        public SurfaceSettings Clone() => (SurfaceSettings)MemberwiseClone();
+
+        /// <summary>Every problem with these values, each naming the setting and its allowed range; empty when valid.</summary>
+        public IReadOnlyList<string> Validate()
+        {
+            var problems = new List<string>();
+            void Require(bool ok, string message)
+            {
+                if (!ok)
+                    problems.Add(message);
+            }
+            Require(Transparency >= 0f && Transparency <= 1f, $"Transparency must be within 0..1 (is {Transparency}).");
+            Require(ReferenceThickness > 0f && float.IsFinite(ReferenceThickness), $"ReferenceThickness must be a positive length in metres (is {ReferenceThickness}).");
+            Require(float.IsFinite(Refraction) && Refraction >= 0f, $"Refraction must be zero or positive (is {Refraction}).");
+            Require(SpriteScale >= 0.5f && SpriteScale <= 4f, $"SpriteScale must be within 0.5..4 particle radii (is {SpriteScale}).");
+            Require(EdgeThicknessRadii > 0f && float.IsFinite(EdgeThicknessRadii), $"EdgeThicknessRadii must be positive (is {EdgeThicknessRadii}).");
+            Require(ResolutionScale >= 0.125f && ResolutionScale <= 1f, $"ResolutionScale must be within 0.125..1 (is {ResolutionScale}).");
+            Require(SmoothingTaps >= 0 && SmoothingTaps <= SurfaceLimits.MaxSmoothingTaps, $"SmoothingTaps must be within 0..{SurfaceLimits.MaxSmoothingTaps} (is {SmoothingTaps}).");
+            Require(SmoothingSigma > 0f && float.IsFinite(SmoothingSigma), $"SmoothingSigma must be positive (is {SmoothingSigma}).");
+            Require(DepthFalloffRadii > 0f && float.IsFinite(DepthFalloffRadii), $"DepthFalloffRadii must be positive (is {DepthFalloffRadii}).");
+            Require(SmoothingIterations >= 0 && SmoothingIterations <= 4, $"SmoothingIterations must be within 0..4 (is {SmoothingIterations}).");
+            Require(Shininess >= 1f && float.IsFinite(Shininess), $"Shininess must be at least 1 (is {Shininess}).");
+            return problems;
+        }
+    }
+
+    /// <summary>Hard limits of the surface passes.</summary>
+    public static class SurfaceLimits
+    {
+        /// <summary>The bilateral filter's loop bound: 2 n + 1 texture reads per pixel per direction.</summary>
+        public const int MaxSmoothingTaps = 16;
+    }
+}

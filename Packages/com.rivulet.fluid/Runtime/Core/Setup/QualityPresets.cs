@@ -1,0 +1,79 @@
+using System;
+
+namespace Rivulet.Core.Setup
+{
+    /// <summary>Resolution of the simulation: how many particles a given volume of fluid is cut into.</summary>
+    public enum FluidQuality
+    {
+        /// <summary>Chosen from the device (<see cref="QualityPresets.ForDevice"/>).</summary>
+        Auto = 0,
+        /// <summary>Phones with a small GPU budget.</summary>
+        Low = 1,
+        /// <summary>Current phones and tablets.</summary>
+        Medium = 2,
+        /// <summary>Desktop and console GPUs.</summary>
+        High = 3,
+        /// <summary>The radius set by hand.</summary>
+        Custom = 4,
+    }
+
+    /// <summary>The particle budget and the debug-view sphere of each quality level.</summary>
+    public readonly struct QualityPreset
+    {
+        public QualityPreset(FluidQuality quality, int particleBudget, int debugSphereSubdivisions)
+        {
+            Quality = quality;
+            ParticleBudget = particleBudget;
+            DebugSphereSubdivisions = debugSphereSubdivisions;
+        }
+
+        public FluidQuality Quality { get; }
+
+        /// <summary>Particles the initial fluid volume is cut into (the radius follows from the volume).</summary>
+        public int ParticleBudget { get; }
+
+        /// <summary>Subdivisions of the instanced debug sphere: 1 (80 triangles) on phones, 3 (1,280) on desktops.</summary>
+        public int DebugSphereSubdivisions { get; }
+    }
+
+    /// <summary>
+    /// Quality presets as particle budgets: the radius is r = cbrt(V / N) / 2 for a fluid volume V (so the
+    /// lattice of spacing 2 r holds about N particles), which keeps the cost of a preset the same whatever the
+    /// size of the scene. Budgets follow the substep costs measured by `rivulet bench` and the seed's device table.
+    /// </summary>
+    public static class QualityPresets
+    {
+        public static readonly QualityPreset Low = new QualityPreset(FluidQuality.Low, 8192, 1);
+        public static readonly QualityPreset Medium = new QualityPreset(FluidQuality.Medium, 16384, 2);
+        public static readonly QualityPreset High = new QualityPreset(FluidQuality.High, 65536, 3);
+
+        public static QualityPreset Get(FluidQuality quality) => quality switch
+        {
+            FluidQuality.Low => Low,
+            FluidQuality.Medium => Medium,
+            FluidQuality.High => High,
+            _ => throw new ArgumentOutOfRangeException(nameof(quality), quality, "Auto and Custom are not presets: resolve Auto with ForDevice, and Custom uses the radius set by hand."),
+        };
+
+        /// <summary>
+        /// The preset for a device: desktops and consoles get High; handhelds get Medium when they have at least
+        /// 3 GB of graphics memory and compute groups of 256 threads or more (a current-generation GPU), else Low.
+        /// </summary>
+        public static FluidQuality ForDevice(bool handheld, int graphicsMemoryMegabytes, int maxComputeWorkGroupSize)
+        {
+            if (!handheld)
+                return FluidQuality.High;
+            return graphicsMemoryMegabytes >= 3072 && maxComputeWorkGroupSize >= 256 ? FluidQuality.Medium : FluidQuality.Low;
+        }
+
+        /// <summary>The particle radius that cuts <paramref name="fluidVolume"/> m^3 into about <paramref name="particles"/> particles.</summary>
+        public static float RadiusFor(float fluidVolume, int particles)
+        {
+            if (!(fluidVolume > 0f) || float.IsInfinity(fluidVolume))
+                throw new ArgumentOutOfRangeException(nameof(fluidVolume), fluidVolume, "The fluid volume must be a positive number of cubic metres.");
+            if (particles < 1)
+                throw new ArgumentOutOfRangeException(nameof(particles), particles, "At least one particle is needed.");
+            return 0.5f * MathF.Cbrt(fluidVolume / particles);
+        }
+    }
+}

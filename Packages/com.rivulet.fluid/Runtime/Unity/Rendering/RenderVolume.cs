@@ -1,0 +1,280 @@
+using System;
+using System.Collections.Generic;
+using Rivulet.Core.Rendering;
+using Rivulet.Simulation;
+using Unity.Profiling;
+using UnityEngine;
+using UnityEngine.Rendering;
+
+namespace Rivulet.Rendering
+{
+    /// <summary>
+    /// Draws a <see cref="FluidBody"/> as a smooth, refracting surface: the screen-space passes of
+    /// <see cref="SurfaceRecorder"/> (sphere depth, thickness, bilateral smoothing, normals, composite) from the
+    /// body's stable particle copy. Built-in RP: one CommandBuffer per rendering camera at
+    /// CameraEvent.BeforeForwardAlpha, added and removed by this component only, with a copy of the camera
+    /// colour for refraction. URP: the optional Rivulet.Fluid.Urp assembly registers a <see cref="IPipelineHook"/>
+    /// that enqueues a render pass instead, without editing the renderer asset.
+    /// </summary>
+    [AddComponentMenu("Rivulet/Render Volume")]
+    public sealed class RenderVolume : MonoBehaviour
+    {
+        /// <summary>How a scriptable render pipeline draws registered volumes (set by the URP assembly).</summary>
+        public interface IPipelineHook
+        {
+            bool Handles(RenderPipelineAsset pipeline);
+
+            void Register(RenderVolume volume);
+
+            void Unregister(RenderVolume volume);
+        }
+
+        /// <summary>The scriptable pipeline integration, if one is compiled in (URP).</summary>
+        public static IPipelineHook PipelineHook { get; set; }
+
+        [Tooltip("The fluid to draw.")]
+        [SerializeField] FluidBody fluid = null;
+
+        [Tooltip("Hidden/Rivulet/Fluid Surface (wired in the prefab; a serialized reference keeps it in builds).")]
+        [SerializeField] Shader surfaceShader = null;
+
+        [Tooltip("Soft rim of the sprites; white (none) gives the physical thickness.")]
+        [SerializeField] ProceduralTexture rimGradient = null;
+
+        [Tooltip("The light whose highlight the surface shows (optional).")]
+        [SerializeField] Light mainLight = null;
+
+        [Header("Look")]
+        [SerializeField] Color color = new Color(0.10f, 0.35f, 0.60f, 1f);
+
+        [Tooltip("_TransVal: light passing through Reference Thickness of fluid (1 = clear).")]
+        [Range(0f, 1f)]
+        [SerializeField] float transparency = 0.5f;
+
+        [Min(0.001f)]
+        [SerializeField] float referenceThickness = 0.1f;
+
+        [Tooltip("Screen-space refraction offset per metre of thickness.")]
+        [Range(0f, 0.5f)]
+        [SerializeField] float refraction = 0.05f;
+
+        [Tooltip("Drawn sphere radius in particle radii.")]
+        [Range(0.5f, 4f)]
+        [SerializeField] float spriteScale = 1.5f;
+
+        [Tooltip("Thickness, in sprite radii, over which silhouettes fade in.")]
+        [Range(0.05f, 8f)]
+        [SerializeField] float edgeThickness = 1f;
+
+        [SerializeField] Color reflectionColor = new Color(0.75f, 0.85f, 1f, 1f);
+
+        [Range(1f, 2000f)]
+        [SerializeField] float shininess = 200f;
+
+        [Header("Cost")]
+        [Tooltip("Resolution of the depth, thickness and normal passes relative to the camera.")]
+        [Range(0.125f, 1f)]
+        [SerializeField] float resolutionScale = 0.5f;
+
+        [Range(0, 16)]
+        [SerializeField] int smoothingTaps = 5;
+
+        [Range(0.5f, 8f)]
+        [SerializeField] float smoothingSigma = 2.5f;
+
+        [Tooltip("Depth differences (in sprite radii) the smoothing keeps as edges.")]
+        [Range(0.1f, 8f)]
+        [SerializeField] float depthFalloff = 2f;
+
+        [Range(0, 4)]
+        [SerializeField] int smoothingIterations = 1;
+
+        [Tooltip("Copy the camera colour once per frame for refraction (Built-in RP; costs a tile resolve on phones). Off: the fluid is tinted but opaque to the scene.")]
+        [SerializeField] bool refractScene = true;
+
+        static readonly ProfilerMarker RecordMarker = new ProfilerMarker("Rivulet.RenderVolume.Record");
+        static readonly int ParticlesId = Shader.PropertyToID("_FluidParticles");
+        static readonly int SceneCopyId = Shader.PropertyToID("_FluidSceneColorCopy");
+
+        readonly Dictionary<Camera, CommandBuffer> cameraBuffers = new Dictionary<Camera, CommandBuffer>();
+        readonly List<Camera> staleCameras = new List<Camera>();
+        readonly SurfaceSettings settings = new SurfaceSettings();
+        CommandBufferSurface surface;
+        SurfaceRecorder recorder;
+        SurfaceFormats formats;
+        Material material;
+        string problem;
+        bool builtIn;
+
+        /// <summary>Why nothing is drawn, or null.</summary>
+        public string Problem => problem;
+
+        public FluidBody Fluid
+        {
+            get => fluid;
+            set => fluid = value;
+        }
+
+        void OnEnable()
+        {
+            problem = Check();
+            if (problem != null)
+            {
+                Debug.LogError("Rivulet: " + problem, this);
+                enabled = false;
+                return;
+            }
+            material = new Material(surfaceShader) { name = "Rivulet Fluid Surface", hideFlags = HideFlags.HideAndDontSave };
+            surface = new CommandBufferSurface();
+            recorder = new SurfaceRecorder(surface);
+            RenderPipelineAsset pipeline = GraphicsSettings.currentRenderPipeline;
+            builtIn = pipeline == null;
+            if (builtIn)
+                Camera.onPreCull += OnPreCullCamera;
+            else
+                PipelineHook.Register(this);
+        }
+
+        void OnDisable()
+        {
+            if (builtIn)
+                Camera.onPreCull -= OnPreCullCamera;
+            else if (PipelineHook != null && material != null)
+                PipelineHook.Unregister(this);
+            foreach (KeyValuePair<Camera, CommandBuffer> entry in cameraBuffers)
+            {
+                if (entry.Key != null)
+                    entry.Key.RemoveCommandBuffer(CameraEvent.BeforeForwardAlpha, entry.Value);
+                entry.Value.Release();
+            }
+            cameraBuffers.Clear();
+            if (material != null)
+            {
+                if (Application.isPlaying)
+                    Destroy(material);
+                else
+                    DestroyImmediate(material);
+            }
+            material = null;
+        }
+
+        string Check()
+        {
+            if (fluid == null)
+                return $"Render Volume '{name}' has no Fluid Body to draw; assign one.";
+            if (surfaceShader == null)
+                return $"Render Volume '{name}' has no surface shader; assign 'Hidden/Rivulet/Fluid Surface' (the Fluid Body prefab has it wired).";
+            if (!surfaceShader.isSupported)
+                return $"The fluid surface shader is not supported on {SystemInfo.graphicsDeviceName} ({SystemInfo.graphicsDeviceType}); it needs shader model 4.5.";
+            if (SystemInfo.maxComputeBufferInputsVertex < 1)
+                return $"{SystemInfo.graphicsDeviceName} reads no storage buffers in vertex shaders (common on OpenGL ES); the texture-fed sprite variant (FLUID_POSITIONS_FROM_TEXTURE) is not wired up yet, so the surface is off. Use Vulkan on this device.";
+            SurfaceFormats? chosen = SurfaceFormats.ForDevice(out string formatProblem);
+            if (chosen == null)
+                return formatProblem;
+            formats = chosen.Value;
+            RenderPipelineAsset pipeline = GraphicsSettings.currentRenderPipeline;
+            if (pipeline != null && (PipelineHook == null || !PipelineHook.Handles(pipeline)))
+                return $"Render Volume supports the Built-in RP and URP; the active pipeline '{pipeline.name}' is neither (or the Rivulet.Fluid.Urp assembly did not compile).";
+            return null;
+        }
+
+        void OnPreCullCamera(Camera camera)
+        {
+            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
+                return;
+            if (!cameraBuffers.TryGetValue(camera, out CommandBuffer cmd))
+            {
+                cmd = new CommandBuffer { name = "Rivulet Fluid Surface" };
+                cameraBuffers.Add(camera, cmd);
+                camera.AddCommandBuffer(CameraEvent.BeforeForwardAlpha, cmd);
+                camera.depthTextureMode |= DepthTextureMode.Depth;
+                ForgetDestroyedCameras();
+            }
+            cmd.Clear();
+            RenderTargetIdentifier sceneColor = new RenderTargetIdentifier(Texture2D.blackTexture);
+            if (refractScene)
+            {
+                cmd.GetTemporaryRT(SceneCopyId, camera.pixelWidth, camera.pixelHeight, 0, FilterMode.Bilinear, RenderTextureFormat.DefaultHDR);
+                cmd.Blit(BuiltinRenderTextureType.CameraTarget, SceneCopyId);
+                sceneColor = SceneCopyId;
+            }
+            bool intoTexture = camera.targetTexture != null || camera.allowHDR || camera.allowMSAA;
+            Record(cmd, camera, BuiltinRenderTextureType.CameraTarget, sceneColor, BuiltinRenderTextureType.Depth, intoTexture, refractScene);
+            if (refractScene)
+                cmd.ReleaseTemporaryRT(SceneCopyId);
+        }
+
+        /// <summary>
+        /// Records the surface for <paramref name="camera"/> into <paramref name="cmd"/> (the URP pass calls this
+        /// too). <paramref name="cameraIsTexture"/>: the camera draws into a render texture (flipped on D3D-style
+        /// APIs), not straight into the back buffer. <paramref name="hasSceneColor"/>: the scene colour is a
+        /// separate texture (refraction); otherwise the fluid is drawn tinted over the scene without refraction.
+        /// </summary>
+        public void Record(CommandBuffer cmd, Camera camera, RenderTargetIdentifier cameraColor, RenderTargetIdentifier sceneColor, RenderTargetIdentifier sceneDepth, bool cameraIsTexture, bool hasSceneColor)
+        {
+            GraphicsBuffer particles = fluid != null ? fluid.RenderParticles : null;
+            if (particles == null || material == null)
+                return;
+            using (RecordMarker.Auto())
+            {
+                UpdateSettings(hasSceneColor);
+                int width = Mathf.Max(1, Mathf.RoundToInt(camera.pixelWidth * resolutionScale));
+                int height = Mathf.Max(1, Mathf.RoundToInt(camera.pixelHeight * resolutionScale));
+                bool startsAtTop = SystemInfo.graphicsUVStartsAtTop;
+                var view = new SurfaceView(
+                    camera.worldToCameraMatrix.ToCore(),
+                    GL.GetGPUProjectionMatrix(camera.projectionMatrix, true).ToCore(),
+                    camera.orthographic,
+                    startsAtTop ? -1f : 1f,
+                    !SystemInfo.usesReversedZBuffer && IsOpenGL(SystemInfo.graphicsDeviceType),
+                    camera.pixelWidth,
+                    camera.pixelHeight,
+                    startsAtTop && !cameraIsTexture ? 1f : 0f);
+                cmd.SetGlobalBuffer(ParticlesId, particles);
+                surface.Begin(cmd, material, rimGradient != null ? rimGradient.Texture : null, cameraColor, sceneColor, sceneDepth, width, height, formats);
+                Vector3 light = mainLight != null && mainLight.isActiveAndEnabled ? -mainLight.transform.forward : Vector3.zero;
+                try
+                {
+                    recorder.Record(surface, view, settings, fluid.ParticleCount, fluid.ParticleRadius, light.ToCore());
+                }
+                finally
+                {
+                    surface.End();
+                }
+            }
+        }
+
+        void UpdateSettings(bool hasSceneColor)
+        {
+            settings.Color = color.ToCore();
+            settings.Transparency = hasSceneColor ? transparency : 0f;
+            settings.ReferenceThickness = referenceThickness;
+            settings.Refraction = refraction;
+            settings.SpriteScale = spriteScale;
+            settings.EdgeThicknessRadii = edgeThickness;
+            settings.ReflectionColor = reflectionColor.ToCore();
+            settings.Shininess = shininess;
+            settings.ResolutionScale = resolutionScale;
+            settings.SmoothingTaps = smoothingTaps;
+            settings.SmoothingSigma = smoothingSigma;
+            settings.DepthFalloffRadii = depthFalloff;
+            settings.SmoothingIterations = smoothingIterations;
+            settings.LightColor = mainLight != null ? (mainLight.color * mainLight.intensity).ToCore() : System.Numerics.Vector4.Zero;
+        }
+
+        static bool IsOpenGL(GraphicsDeviceType type) => type == GraphicsDeviceType.OpenGLCore || type == GraphicsDeviceType.OpenGLES3;
+
+        void ForgetDestroyedCameras()
+        {
+            staleCameras.Clear();
+            foreach (KeyValuePair<Camera, CommandBuffer> entry in cameraBuffers)
+                if (entry.Key == null)
+                    staleCameras.Add(entry.Key);
+            foreach (Camera camera in staleCameras)
+            {
+                cameraBuffers[camera].Release();
+                cameraBuffers.Remove(camera);
+            }
+        }
+    }
+}

@@ -1,0 +1,213 @@
+using System;
+using System.Collections.Generic;
+using Rivulet.Core.Obstacles;
+using Rivulet.Simulation;
+using Unity.Profiling;
+using UnityEngine;
+
+namespace Rivulet.Scene
+{
+    /// <summary>
+    /// Makes the scene's Box, Sphere, Capsule and Mesh colliders on the chosen layers obstacles of the fluid:
+    /// every frame, before the fluid steps, colliders overlapping the simulation box are found
+    /// (Physics.OverlapBoxNonAlloc, no allocation), new ones are sampled into boundary particles once, moving
+    /// ones get their pose and velocity (from their Rigidbody, or from how far they moved), and destroyed or
+    /// departed ones are removed. Triggers are ignored.
+    /// </summary>
+    [DisallowMultipleComponent]
+    [RequireComponent(typeof(FluidBody))]
+    [AddComponentMenu("Rivulet/Fluid Colliders")]
+    public sealed class FluidColliders : MonoBehaviour
+    {
+        const int OverlapCapacity = 128;
+
+        [Tooltip("Layers whose colliders the fluid collides with.")]
+        [SerializeField] LayerMask layers = ~0;
+
+        [Tooltip("Tangential velocity removed on contact: 0 = frictionless, 1 = sticky.")]
+        [Range(0f, 1f)]
+        [SerializeField] float friction = 0.1f;
+
+        [Tooltip("Colliders to add even when they are not on the layers above (for example a mesh collider used as a container).")]
+        [SerializeField] Collider[] alwaysInclude = new Collider[0];
+
+        static readonly ProfilerMarker UpdateMarker = new ProfilerMarker("Rivulet.FluidColliders.Update");
+
+        readonly Collider[] overlaps = new Collider[OverlapCapacity];
+        readonly List<Tracked> tracked = new List<Tracked>();
+        readonly HashSet<Collider> refused = new HashSet<Collider>();
+        FluidBody body;
+        int frame;
+        bool warnedOverflow;
+
+        /// <summary>A collider the fluid sees, with its obstacle slot.</summary>
+        public struct Tracked
+        {
+            public Collider Collider;
+            public Rigidbody Body;
+            public int Handle;
+            public int LastSeen;
+            public Vector3 LastPosition;
+            public Quaternion LastRotation;
+        }
+
+        /// <summary>The colliders currently obstacles (read by <see cref="FluidBuoyancy"/> to route forces back).</summary>
+        public IReadOnlyList<Tracked> Obstacles => tracked;
+
+        public event Action<FluidColliders> ObstaclesChanged;
+
+        void OnEnable()
+        {
+            body = GetComponent<FluidBody>();
+            body.BeforeStep += OnBeforeStep;
+            body.SolverReleasing += OnSolverReleasing;
+        }
+
+        void OnDisable()
+        {
+            if (body == null)
+                return;
+            body.BeforeStep -= OnBeforeStep;
+            body.SolverReleasing -= OnSolverReleasing;
+            RemoveAll();
+        }
+
+        void OnSolverReleasing(FluidBody _) => tracked.Clear();
+
+        void OnBeforeStep(FluidBody fluid, float frameTime)
+        {
+            using (UpdateMarker.Auto())
+            {
+                frame++;
+                var solver = fluid.Solver;
+                FluidBoundary boundary = fluid.Boundary;
+                if (solver == null || boundary == null)
+                    return;
+                int found = Physics.OverlapBoxNonAlloc(boundary.transform.position, boundary.Size * 0.5f, overlaps, Quaternion.identity, layers, QueryTriggerInteraction.Ignore);
+                if (found == OverlapCapacity && !warnedOverflow)
+                {
+                    warnedOverflow = true;
+                    Debug.LogWarning($"Rivulet: more than {OverlapCapacity} colliders overlap '{fluid.name}'; only the first {OverlapCapacity} are obstacles. Narrow the Fluid Colliders layers.", this);
+                }
+                for (int i = 0; i < found; i++)
+                    Visit(overlaps[i], frameTime);
+                for (int i = 0; i < alwaysInclude.Length; i++)
+                    if (alwaysInclude[i] != null)
+                        Visit(alwaysInclude[i], frameTime);
+                for (int i = tracked.Count - 1; i >= 0; i--)
+                {
+                    if (tracked[i].Collider != null && tracked[i].LastSeen == frame && tracked[i].Collider.enabled)
+                        continue;
+                    if (solver.Obstacles.IsUsed(tracked[i].Handle))
+                        solver.RemoveObstacle(tracked[i].Handle);
+                    tracked.RemoveAt(i);
+                    ObstaclesChanged?.Invoke(this);
+                }
+            }
+        }
+
+        void Visit(Collider collider, float frameTime)
+        {
+            if (collider.isTrigger || refused.Contains(collider))
+                return;
+            var solver = body.Solver;
+            for (int i = 0; i < tracked.Count; i++)
+            {
+                if (tracked[i].Collider != collider)
+                    continue;
+                Tracked entry = tracked[i];
+                if (entry.LastSeen != frame)
+                {
+                    solver.SetObstaclePose(entry.Handle, Pose(collider, entry, frameTime));
+                    entry.LastSeen = frame;
+                    entry.LastPosition = collider.transform.position;
+                    entry.LastRotation = collider.transform.rotation;
+                    tracked[i] = entry;
+                }
+                return;
+            }
+            if (tracked.Count >= solver.Obstacles.Capacity)
+            {
+                Refuse(collider, $"Rivulet: '{body.name}' already has {solver.Obstacles.Capacity} obstacles; '{collider.name}' is ignored. Raise Max Obstacles on the Fluid Body.");
+                return;
+            }
+            ObstacleDescription description = ColliderShapes.Describe(collider, friction, out string problem);
+            if (description == null)
+            {
+                Refuse(collider, problem);
+                return;
+            }
+            var added = new Tracked
+            {
+                Collider = collider,
+                Body = collider.attachedRigidbody,
+                LastSeen = frame,
+                LastPosition = collider.transform.position,
+                LastRotation = collider.transform.rotation,
+            };
+            try
+            {
+                added.Handle = solver.AddObstacle(description, Pose(collider, added, 0f));
+            }
+            catch (InvalidOperationException e)
+            {
+                Refuse(collider, "Rivulet: " + e.Message);
+                return;
+            }
+            tracked.Add(added);
+            ObstaclesChanged?.Invoke(this);
+        }
+
+        void Refuse(Collider collider, string message)
+        {
+            refused.Add(collider);
+            Debug.LogWarning(message, collider);
+        }
+
+        static ObstaclePose Pose(Collider collider, in Tracked entry, float frameTime)
+        {
+            Transform t = collider.transform;
+            Quaternion rotation = t.rotation * ColliderShapes.AxisRotation(collider);
+            Vector3 linear = Vector3.zero, angular = Vector3.zero;
+            Rigidbody rb = entry.Body;
+            if (rb != null && !rb.isKinematic)
+            {
+#if UNITY_6000_0_OR_NEWER
+                linear = rb.linearVelocity;
+#else
+                linear = rb.velocity;
+#endif
+                angular = rb.angularVelocity;
+            }
+            else if (frameTime > 0f)
+            {
+                // Moved by script or animation: velocity from the displacement since the last frame.
+                linear = (t.position - entry.LastPosition) / frameTime;
+                Quaternion delta = t.rotation * Quaternion.Inverse(entry.LastRotation);
+                delta.ToAngleAxis(out float degrees, out Vector3 axis);
+                if (degrees > 180f)
+                    degrees -= 360f;
+                if (float.IsFinite(axis.x) && Mathf.Abs(degrees) > 1e-4f)
+                    angular = axis * (degrees * Mathf.Deg2Rad / frameTime);
+            }
+            return new ObstaclePose
+            {
+                Position = ColliderShapes.WorldCentre(collider).ToCore(),
+                Rotation = rotation.ToCore(),
+                LinearVelocity = linear.ToCore(),
+                AngularVelocity = angular.ToCore(),
+            };
+        }
+
+        void RemoveAll()
+        {
+            var solver = body != null ? body.Solver : null;
+            if (solver != null)
+                foreach (Tracked entry in tracked)
+                    if (solver.Obstacles.IsUsed(entry.Handle))
+                        solver.RemoveObstacle(entry.Handle);
+            tracked.Clear();
+            refused.Clear();
+        }
+    }
+}

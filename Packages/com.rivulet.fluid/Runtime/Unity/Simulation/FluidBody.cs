@@ -1,0 +1,366 @@
+using System;
+using Rivulet.Core.Gpu;
+using Rivulet.Core.Setup;
+using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
+using Rivulet.Gpu;
+using UnityEngine;
+using CoreBounds = Rivulet.Core.Geometry.Bounds;
+
+namespace Rivulet.Simulation
+{
+    /// <summary>
+    /// A body of SPH fluid simulated on the GPU: owns the core's <see cref="FluidSolver"/>, steps it every frame
+    /// in CFL-limited substeps (capped per frame), applies inspector changes live, and rebuilds cleanly when a
+    /// change needs new buffers (resolution, volume, periodic axes). Everything it allocates on the GPU is
+    /// released on disable, on destroy and before a domain reload.
+    /// </summary>
+    [DisallowMultipleComponent]
+    [DefaultExecutionOrder(-100)]
+    [AddComponentMenu("Rivulet/Fluid Body")]
+    public sealed class FluidBody : MonoBehaviour
+    {
+        public enum VolumeMode
+        {
+            /// <summary>Fill a box (offset and size below) inside the Fluid Boundary.</summary>
+            Box,
+            /// <summary>Size the boundary and the fluid from a particle count and fill ratio, around the boundary's centre.</summary>
+            ParticleCount,
+        }
+
+        [Tooltip("The package's compute shaders (the 'Fluid Shaders' asset). Wired in the Fluid Body prefab.")]
+        [SerializeField] FluidShaderLibrary shaders = null;
+
+        [Tooltip("The simulation space. Defaults to a Fluid Boundary on this GameObject.")]
+        [SerializeField] FluidBoundary boundary = null;
+
+        [Header("Resolution")]
+        [Tooltip("Particle budget: Auto picks from the device (High on desktops, Medium or Low on phones). Changing it rebuilds the simulation.")]
+        [SerializeField] FluidQuality quality = FluidQuality.Auto;
+
+        [Tooltip("Particle radius in metres when Quality is Custom; spacing is twice the radius.")]
+        [Min(0.001f)]
+        [SerializeField] float customParticleRadius = 0.025f;
+
+        [Header("Initial fluid")]
+        [SerializeField] VolumeMode volumeMode = VolumeMode.Box;
+
+        [Tooltip("Centre of the initial fluid box relative to the boundary's centre (m).")]
+        [SerializeField] Vector3 fluidOffset = new Vector3(0f, -0.35f, 0f);
+
+        [Tooltip("Size of the initial fluid box (m).")]
+        [SerializeField] Vector3 fluidSize = new Vector3(1f, 0.6f, 1f);
+
+        [Tooltip("Particles when Volume Mode is Particle Count.")]
+        [Range(64, 262144)]
+        [SerializeField] int particleCount = 16384;
+
+        [Tooltip("Fraction of the boundary the fluid fills when Volume Mode is Particle Count.")]
+        [Range(0.05f, 1f)]
+        [SerializeField] float fillRatio = 0.3f;
+
+        [Header("Fluid (live)")]
+        [Tooltip("Rest density rho0 in kg/m^3 (water: 1000).")]
+        [Min(1f)]
+        [SerializeField] float restDensity = 1000f;
+
+        [Tooltip("Kinematic viscosity in m^2/s (water: 1e-6; honey: ~1e-2).")]
+        [Range(0f, 0.05f)]
+        [SerializeField] float viscosity = 1e-6f;
+
+        [Tooltip("Monaghan artificial viscosity alpha: damps particle noise; below 0.05 the fluid never settles.")]
+        [Range(0f, 1f)]
+        [SerializeField] float artificialViscosity = 0.1f;
+
+        [Tooltip("Cohesion (Becker and Teschner 2007); 0 disables.")]
+        [Range(0f, 5f)]
+        [SerializeField] float surfaceTension = 0f;
+
+        [Tooltip("Velocity damping in 1/s; 0 is physical, a little gives calmer water.")]
+        [Range(0f, 10f)]
+        [SerializeField] float damping = 0f;
+
+        [Tooltip("Use Physics.gravity; otherwise the gravity below.")]
+        [SerializeField] bool useSceneGravity = true;
+
+        [SerializeField] Vector3 gravity = new Vector3(0f, -9.81f, 0f);
+
+        [Tooltip("Extra uniform acceleration (wind, shaking) in m/s^2.")]
+        [SerializeField] Vector3 externalAcceleration = default;
+
+        [Header("Time stepping (live)")]
+        [Tooltip("Courant number of the CFL step dt = C h / (c + v_max); 0.2 is stable for long runs, 0.4 the limit.")]
+        [Range(0.05f, 0.4f)]
+        [SerializeField] float cflNumber = 0.2f;
+
+        [Tooltip("Most substeps per frame; beyond it the fluid runs slower than real time rather than unstable.")]
+        [Range(1, 32)]
+        [SerializeField] int maxSubstepsPerFrame = 8;
+
+        [Tooltip("Longest frame time simulated (s): a hitch does not turn into dozens of substeps.")]
+        [Range(0.005f, 0.1f)]
+        [SerializeField] float maxFrameTime = 1f / 30f;
+
+        [Header("Capacity")]
+        [Tooltip("Scene obstacles (colliders) the fluid can see at once.")]
+        [Range(1, 256)]
+        [SerializeField] int maxObstacles = 16;
+
+        [Tooltip("Surface samples all obstacles together may have (mesh colliders and large shapes need many).")]
+        [Range(1, 262144)]
+        [SerializeField] int maxObstacleSamples = 16384;
+
+        [Tooltip("Start paused (use Step in the inspector, or Paused = false).")]
+        [SerializeField] bool startPaused = false;
+
+        UnityGpuDevice device;
+        FluidSolver solver;
+        IGpuBuffer renderParticles;
+        bool parametersDirty;
+        bool rebuildRequested;
+        int builtKey;
+        int pendingSteps;
+        string problem;
+
+        /// <summary>Raised after the solver was (re)built, before its first step: obstacles and renderers bind to it here.</summary>
+        public event Action<FluidBody> SolverCreated;
+
+        /// <summary>Raised before the solver is disposed.</summary>
+        public event Action<FluidBody> SolverReleasing;
+
+        /// <summary>Raised every frame before the substeps, with the frame time about to be simulated (obstacles update here).</summary>
+        public event Action<FluidBody, float> BeforeStep;
+
+        /// <summary>The running solver, or null while disabled or after an error (see <see cref="Problem"/>).</summary>
+        public FluidSolver Solver => solver;
+
+        /// <summary>A copy of the particles taken after the last step, for renderers: it is not written while they draw it.</summary>
+        public GraphicsBuffer RenderParticles => renderParticles is UnityGpuBuffer b ? b.Buffer : null;
+
+        public int ParticleCount => solver?.ParticleCount ?? 0;
+
+        public float ParticleRadius => solver?.Parameters.ParticleRadius ?? ResolveRadius();
+
+        public FluidBoundary Boundary => boundary;
+
+        /// <summary>The last frame's stepping: substeps, dt, whether the cap was hit.</summary>
+        public StepReport LastStep { get; private set; }
+
+        /// <summary>Why the fluid is not running, as one actionable sentence; null when it runs.</summary>
+        public string Problem => problem;
+
+        /// <summary>GPU memory the simulation's buffers take, in bytes.</summary>
+        public long GpuMemoryBytes => device?.AllocatedBytes ?? 0;
+
+        public bool Paused { get; set; }
+
+        public FluidQuality Quality => quality;
+
+        /// <summary>Advances exactly one frame while paused (the inspector's Step button).</summary>
+        public void StepOnce() => pendingSteps++;
+
+        /// <summary>Rebuilds the fluid in its initial state.</summary>
+        public void ResetSimulation() => rebuildRequested = true;
+
+        /// <summary>Sets the quality (rebuilds on the next frame).</summary>
+        public void SetQuality(FluidQuality value)
+        {
+            quality = value;
+            rebuildRequested = true;
+        }
+
+        void Reset()
+        {
+            boundary = GetComponent<FluidBoundary>();
+        }
+
+        void OnEnable()
+        {
+            Paused = startPaused;
+            Build();
+        }
+
+        void OnDisable() => Release();
+
+        void OnDestroy() => Release();
+
+        void OnValidate()
+        {
+            particleCount = Mathf.Clamp(particleCount, 64, 262144);
+            fluidSize = Vector3.Max(fluidSize, Vector3.zero);
+            parametersDirty = true;
+        }
+
+        void Update()
+        {
+            if (rebuildRequested || (solver != null && builtKey != StructuralKey()))
+            {
+                rebuildRequested = false;
+                Release();
+                Build();
+            }
+            if (solver == null)
+                return;
+            if (parametersDirty)
+                ApplyLiveParameters();
+            if (Paused && pendingSteps == 0)
+                return;
+            float frameTime = Paused ? 1f / 60f : Mathf.Min(Time.deltaTime, maxFrameTime);
+            if (pendingSteps > 0)
+                pendingSteps--;
+            BeforeStep?.Invoke(this, frameTime);
+            LastStep = solver.Advance(frameTime);
+            device.CopyBuffer(solver.Particles, renderParticles);
+        }
+
+        void Build()
+        {
+            problem = null;
+            if (boundary == null)
+                boundary = GetComponent<FluidBoundary>();
+            try
+            {
+                FluidScene scene = CreateScene();
+                device = new UnityGpuDevice(shaders);
+                solver = new FluidSolver(device, scene);
+                renderParticles = device.CreateBuffer("Rivulet.RenderParticles", GpuBufferType.Structured, solver.ParticleCount, FluidParticle.Stride);
+                device.CopyBuffer(solver.Particles, renderParticles);
+                builtKey = StructuralKey();
+                parametersDirty = false;
+                SolverCreated?.Invoke(this);
+            }
+            catch (Exception e) when (e is FluidConfigurationException || e is GpuException || e is ArgumentException)
+            {
+                Fail(e.Message);
+            }
+        }
+
+        void Fail(string message)
+        {
+            problem = message;
+            Debug.LogError($"Rivulet: '{name}' cannot simulate: {message}", this);
+            Release();
+        }
+
+        void Release()
+        {
+            if (solver != null)
+                SolverReleasing?.Invoke(this);
+            solver?.Dispose();
+            solver = null;
+            renderParticles = null;   // owned by the device, released below
+            device?.Dispose();
+            device = null;
+        }
+
+        FluidScene CreateScene()
+        {
+            if (boundary == null)
+                throw new FluidConfigurationException(new[] { $"'{name}' has no Fluid Boundary: add one to this GameObject or assign it." });
+            string boundaryProblem = boundary.Problem();
+            if (boundaryProblem != null)
+                throw new FluidConfigurationException(new[] { boundaryProblem });
+
+            FluidParameters parameters = LiveParameters(ResolveRadius());
+            float rest = new SmoothingKernel(parameters.SupportRadius).RestSpacing(parameters.Spacing);
+            CoreBounds container, fluid;
+            if (volumeMode == VolumeMode.ParticleCount)
+            {
+                var sized = ParticlesFromBounds.SizeForCount(particleCount, rest, fillRatio);
+                var centre = boundary.transform.position.ToCore();
+                container = CoreBounds.FromCenterSize(centre, sized.Simulation.Size);
+                fluid = CoreBounds.FromCenterSize(centre + sized.Fluid.Center, sized.Fluid.Size);
+                boundary.Size = container.Size.ToUnity();
+            }
+            else
+            {
+                container = boundary.WorldBounds;
+                fluid = CoreBounds.FromCenterSize((boundary.transform.position + fluidOffset).ToCore(), fluidSize.ToCore());
+                if (!container.Contains(fluid))
+                    throw new FluidConfigurationException(new[] { $"'{name}': the initial fluid box (offset {fluidOffset}, size {fluidSize}) must lie inside the Fluid Boundary (size {boundary.Size})." });
+            }
+            var positions = ParticlesFromBounds.Fill(fluid, rest);
+            if (positions.Count == 0)
+                throw new FluidConfigurationException(new[] { $"'{name}': the initial fluid box holds no particle at spacing {rest:F4} m; make it larger or raise the quality." });
+            return new FluidScene
+            {
+                Parameters = parameters,
+                Container = container,
+                FluidPositions = positions,
+                FluidHeight = fluid.Size.Y,
+                MaxObstacles = maxObstacles,
+                MaxObstacleSamples = maxObstacleSamples,
+                Warning = message => Debug.LogWarning("Rivulet: " + message, this),
+            };
+        }
+
+        /// <summary>
+        /// The particle radius: as set when Quality is Custom or the fluid is sized from a particle count (the
+        /// count is then the resolution); otherwise a preset's particle budget over the fluid box's volume.
+        /// </summary>
+        float ResolveRadius()
+        {
+            float volume = fluidSize.x * fluidSize.y * fluidSize.z;
+            if (quality == FluidQuality.Custom || volumeMode == VolumeMode.ParticleCount || !(volume > 0f))
+                return customParticleRadius;
+            FluidQuality resolved = quality == FluidQuality.Auto
+                ? QualityPresets.ForDevice(SystemInfo.deviceType == DeviceType.Handheld, SystemInfo.graphicsMemorySize, SystemInfo.maxComputeWorkGroupSize)
+                : quality;
+            return QualityPresets.RadiusFor(volume, QualityPresets.Get(resolved).ParticleBudget);
+        }
+
+        FluidParameters LiveParameters(float radius) => new FluidParameters
+        {
+            ParticleRadius = radius,
+            RestDensity = restDensity,
+            Viscosity = viscosity,
+            ArtificialViscosity = artificialViscosity,
+            SurfaceTension = surfaceTension,
+            Damping = damping,
+            Gravity = (useSceneGravity ? Physics.gravity : gravity).ToCore(),
+            ExternalAcceleration = externalAcceleration.ToCore(),
+            CflNumber = cflNumber,
+            MaxSubstepsPerFrame = maxSubstepsPerFrame,
+            WallSlip = boundary != null ? boundary.WallSlip : 1f,
+            PeriodicX = boundary != null && boundary.PeriodicX,
+            PeriodicY = boundary != null && boundary.PeriodicY,
+            PeriodicZ = boundary != null && boundary.PeriodicZ,
+        };
+
+        void ApplyLiveParameters()
+        {
+            parametersDirty = false;
+            try
+            {
+                solver.SetParameters(LiveParameters(solver.Parameters.ParticleRadius));
+            }
+            catch (FluidConfigurationException e)
+            {
+                Debug.LogWarning($"Rivulet: '{name}' kept its previous parameters: {e.Message}", this);
+            }
+        }
+
+        /// <summary>A hash of everything that sizes the GPU buffers; when it changes the solver is rebuilt.</summary>
+        int StructuralKey()
+        {
+            var hash = new HashCode();
+            hash.Add(quality);
+            hash.Add(customParticleRadius);
+            hash.Add(volumeMode);
+            hash.Add(fluidOffset);
+            hash.Add(fluidSize);
+            hash.Add(particleCount);
+            hash.Add(fillRatio);
+            hash.Add(maxObstacles);
+            hash.Add(maxObstacleSamples);
+            if (boundary != null)
+            {
+                hash.Add(boundary.Size);
+                hash.Add(boundary.PeriodicX);
+                hash.Add(boundary.PeriodicY);
+                hash.Add(boundary.PeriodicZ);
+            }
+            return hash.ToHashCode();
+        }
+    }
+}

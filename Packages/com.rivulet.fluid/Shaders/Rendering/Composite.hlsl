@@ -1,0 +1,72 @@
+// Pass 5: shading the smoothed surface over the scene, at the camera's resolution (the inputs may be at half
+// resolution and are sampled bilinearly).
+//   refraction  C_t = lerp(_Color, scene(tC + N.xy * _FluidRefraction * T), exp(-k T)),
+//               k = -ln(_TransVal) / _FluidReferenceThickness (so _TransVal is the light that gets through
+//               one reference thickness),
+//   Fresnel     F = R0 + (1 - R0)(1 - N.V)^5 (Schlick 1994), R0 = 0.2,
+//   result      lerp(C_t, reflection, F) + a Blinn-Phong highlight of the main light,
+// with alpha rising from 0 to 1 over the first _FluidEdgeThickness of thickness, so silhouettes are soft.
+// Fluid behind opaque scene geometry (scene eye depth nearer than the fluid's) is discarded.
+
+#include "Packages/com.rivulet.fluid/Shaders/Include/ScreenSpace.hlsl"
+
+#define FLUID_FRESNEL_R0 0.2
+
+Texture2D<float> _FluidDepthTex;
+Texture2D<float4> _FluidNormalTex;
+Texture2D<float> _FluidThicknessTex;
+Texture2D<float4> _FluidSceneColorTex;
+Texture2D<float> _FluidSceneDepthTex;
+SamplerState sampler_FluidNormalTex;      // bilinear clamp
+SamplerState sampler_FluidSceneDepthTex;  // point clamp
+
+float4 _Color;
+float _TransVal;
+float _FluidReferenceThickness;
+float _FluidRefraction;                   // gamma: uv offset per metre of thickness along N.xy
+float _FluidEdgeThickness;
+float4 _FluidReflectionColor;             // sky / reflection probe colour
+float4 _FluidLightDirection;              // view space, towards the light
+float4 _FluidLightColor;
+float _FluidShininess;
+float4 _FluidSceneDepthParams;            // x, y: LinearEyeDepth(raw) = 1 / (x raw + y) (Unity's _ZBufferParams.zw); z: 1 to test
+
+float FluidFresnel(float cosine)
+{
+    float m = 1.0 - saturate(cosine);
+    float m2 = m * m;
+    return FLUID_FRESNEL_R0 + (1.0 - FLUID_FRESNEL_R0) * m2 * m2 * m;
+}
+
+float4 CompositeFragment(FluidFullscreenVaryings input) : SV_Target
+{
+    float2 uv = input.uv;
+    float thickness = _FluidThicknessTex.SampleLevel(sampler_FluidNormalTex, uv, 0.0);
+    float4 normalSample = _FluidNormalTex.SampleLevel(sampler_FluidNormalTex, uv, 0.0);
+    float eyeDepth = _FluidDepthTex.SampleLevel(sampler_FluidSceneDepthTex, uv, 0.0);
+    if (thickness <= 0.0 || normalSample.w <= 0.0 || eyeDepth <= 0.0)
+        discard;
+    if (_FluidSceneDepthParams.z > 0.5)
+    {
+        float raw = _FluidSceneDepthTex.SampleLevel(sampler_FluidSceneDepthTex, uv, 0.0);
+        float sceneEye = 1.0 / (_FluidSceneDepthParams.x * raw + _FluidSceneDepthParams.y);
+        if (sceneEye < eyeDepth)
+            discard;
+    }
+
+    float3 n = normalize(normalSample.xyz / normalSample.w);
+    float3 viewPosition = FluidViewPosition(uv, eyeDepth);
+    float3 toEye = _FluidOrthographic > 0.5 ? float3(0.0, 0.0, 1.0) : normalize(-viewPosition);
+
+    float2 refractedUv = uv + n.xy * (_FluidRefraction * thickness);
+    float3 scene = _FluidSceneColorTex.SampleLevel(sampler_FluidNormalTex, refractedUv, 0.0).rgb;
+    float absorption = -log(clamp(_TransVal, 1e-4, 1.0)) / _FluidReferenceThickness;
+    float3 transmitted = lerp(_Color.rgb, scene, exp(-absorption * thickness));
+
+    float fresnel = FluidFresnel(dot(n, toEye));
+    float3 colour = lerp(transmitted, _FluidReflectionColor.rgb, fresnel);
+    float3 halfway = normalize(_FluidLightDirection.xyz + toEye);
+    colour += _FluidLightColor.rgb * pow(saturate(dot(n, halfway)), _FluidShininess) * fresnel;
+
+    return float4(colour, saturate(thickness / _FluidEdgeThickness));
+}
