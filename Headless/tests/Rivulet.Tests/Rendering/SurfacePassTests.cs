@@ -327,17 +327,19 @@ namespace Rivulet.Tests.Rendering
         [Test]
         public void EveryRendererProgramCrossCompilesForMetalAndGles()
         {
-            ShaderLabFile shader = ShaderLabFile.Read(System.IO.Path.Combine(Paths.ProjectRoot, HeadlessSurface.ShaderPath));
+            string[] shaders = System.IO.Directory.GetFiles(System.IO.Path.Combine(Paths.PackageRoot, "Shaders"), "*.shader", System.IO.SearchOption.AllDirectories);
+            Assert.That(shaders.Select(System.IO.Path.GetFileName), Is.EquivalentTo(new[] { "FluidSurface.shader", "FluidDebug.shader" }));
             int variants = 0;
-            foreach (ShaderLabPass pass in shader.Passes)
-                foreach (string keyword in pass.Keywords.Prepend(null))
-                {
-                    var defines = keyword == null ? null : new Dictionary<string, string> { [keyword] = "1" };
-                    CompiledGraphicsProgram compiled = gpu.Compiler.CompileGraphics(pass.Program, pass.VertexEntry, pass.FragmentEntry, defines);
-                    Assert.That(() => CrossCompiler.CrossCompile(compiled), Throws.Nothing, $"{pass.Name} {keyword}");
-                    variants++;
-                }
-            Assert.That(variants, Is.EqualTo(7), "five passes, two of them with the texture-fed sprite variant");
+            foreach (string path in shaders)
+                foreach (ShaderLabPass pass in ShaderLabFile.Read(path).Passes)
+                    foreach (string keyword in pass.Keywords.Prepend(null))
+                    {
+                        var defines = keyword == null ? null : new Dictionary<string, string> { [keyword] = "1" };
+                        CompiledGraphicsProgram compiled = gpu.Compiler.CompileGraphics(pass.Program, pass.VertexEntry, pass.FragmentEntry, defines);
+                        Assert.That(() => CrossCompiler.CrossCompile(compiled), Throws.Nothing, $"{System.IO.Path.GetFileName(path)} {pass.Name} {keyword}");
+                        variants++;
+                    }
+            Assert.That(variants, Is.EqualTo(10), "surface: five passes, two with the texture-fed variant; debug: two passes, one with the boundary variant");
         }
     }
 }

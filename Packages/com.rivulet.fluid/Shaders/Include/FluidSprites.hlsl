@@ -18,6 +18,13 @@ float3 FluidParticlePosition(uint index)
     uint width = (uint)_FluidPositionTexWidth;
     return _FluidPositionTex.Load(int3(index % width, index / width, 0)).xyz;
 }
+#elif defined(FLUID_BOUNDARY_PARTICLES)
+// The debug view of wall and obstacle particles (BoundaryParticle, 48 bytes each).
+StructuredBuffer<BoundaryParticle> _FluidBoundaryParticles;
+float3 FluidParticlePosition(uint index)
+{
+    return _FluidBoundaryParticles[index].position;
+}
 #else
 StructuredBuffer<FluidParticle> _FluidParticles;   // a stable copy, not the buffer the solver is writing
 float3 FluidParticlePosition(uint index)
@@ -35,6 +42,7 @@ struct FluidSpriteVaryings
     float3 viewPosition : TEXCOORD0;          // this fragment's point on the sprite's plane
     nointerpolation float3 viewCentre : TEXCOORD1;
     float2 corner : TEXCOORD2;                // -1..1 across the sprite
+    nointerpolation uint particle : TEXCOORD3;
 };
 
 // Corners of the two triangles of a sprite: (-1,-1) (1,-1) (1,1) and (-1,-1) (1,1) (-1,1).
@@ -66,6 +74,7 @@ FluidSpriteVaryings FluidSpriteVertex(uint vertexId : SV_VertexID)
     FluidSpriteVaryings output;
     output.viewCentre = centre;
     output.corner = corner;
+    output.particle = particle;
     output.viewPosition = centre + (corner.x * side + corner.y * up) * halfSize;
     output.positionCS = mul(_FluidViewToClip, float4(output.viewPosition, 1.0));
     bool eyeInside = !orthographic && distanceSq <= r * r;

@@ -1,5 +1,3 @@
-using System;
-using System.Collections.Generic;
 using Rivulet.Core.Rendering;
 using Rivulet.Simulation;
 using Unity.Profiling;
@@ -96,8 +94,7 @@ namespace Rivulet.Rendering
         static readonly int ParticlesId = Shader.PropertyToID("_FluidParticles");
         static readonly int SceneCopyId = Shader.PropertyToID("_FluidSceneColorCopy");
 
-        readonly Dictionary<Camera, CommandBuffer> cameraBuffers = new Dictionary<Camera, CommandBuffer>();
-        readonly List<Camera> staleCameras = new List<Camera>();
+        CameraCommandBuffers cameraBuffers;
         readonly SurfaceSettings settings = new SurfaceSettings();
         CommandBufferSurface surface;
         SurfaceRecorder recorder;
@@ -130,24 +127,17 @@ namespace Rivulet.Rendering
             RenderPipelineAsset pipeline = GraphicsSettings.currentRenderPipeline;
             builtIn = pipeline == null;
             if (builtIn)
-                Camera.onPreCull += OnPreCullCamera;
+                cameraBuffers = new CameraCommandBuffers("Rivulet Fluid Surface", CameraEvent.BeforeForwardAlpha, RecordBuiltIn);
             else
                 PipelineHook.Register(this);
         }
 
         void OnDisable()
         {
-            if (builtIn)
-                Camera.onPreCull -= OnPreCullCamera;
-            else if (PipelineHook != null && material != null)
+            cameraBuffers?.Dispose();
+            cameraBuffers = null;
+            if (!builtIn && PipelineHook != null && material != null)
                 PipelineHook.Unregister(this);
-            foreach (KeyValuePair<Camera, CommandBuffer> entry in cameraBuffers)
-            {
-                if (entry.Key != null)
-                    entry.Key.RemoveCommandBuffer(CameraEvent.BeforeForwardAlpha, entry.Value);
-                entry.Value.Release();
-            }
-            cameraBuffers.Clear();
             if (material != null)
             {
                 if (Application.isPlaying)
@@ -178,19 +168,9 @@ namespace Rivulet.Rendering
             return null;
         }
 
-        void OnPreCullCamera(Camera camera)
+        void RecordBuiltIn(Camera camera, CommandBuffer cmd)
         {
-            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
-                return;
-            if (!cameraBuffers.TryGetValue(camera, out CommandBuffer cmd))
-            {
-                cmd = new CommandBuffer { name = "Rivulet Fluid Surface" };
-                cameraBuffers.Add(camera, cmd);
-                camera.AddCommandBuffer(CameraEvent.BeforeForwardAlpha, cmd);
-                camera.depthTextureMode |= DepthTextureMode.Depth;
-                ForgetDestroyedCameras();
-            }
-            cmd.Clear();
+            camera.depthTextureMode |= DepthTextureMode.Depth;
             RenderTargetIdentifier sceneColor = new RenderTargetIdentifier(Texture2D.blackTexture);
             if (refractScene)
             {
@@ -263,18 +243,5 @@ namespace Rivulet.Rendering
         }
 
         static bool IsOpenGL(GraphicsDeviceType type) => type == GraphicsDeviceType.OpenGLCore || type == GraphicsDeviceType.OpenGLES3;
-
-        void ForgetDestroyedCameras()
-        {
-            staleCameras.Clear();
-            foreach (KeyValuePair<Camera, CommandBuffer> entry in cameraBuffers)
-                if (entry.Key == null)
-                    staleCameras.Add(entry.Key);
-            foreach (Camera camera in staleCameras)
-            {
-                cameraBuffers[camera].Release();
-                cameraBuffers.Remove(camera);
-            }
-        }
     }
 }

@@ -143,6 +143,9 @@ namespace Rivulet.Simulation
 
         public FluidBoundary Boundary => boundary;
 
+        /// <summary>The box the fluid started in (world space), for the debug view.</summary>
+        public CoreBounds InitialFluidBounds { get; private set; }
+
         /// <summary>The last frame's stepping: substeps, dt, whether the cap was hit.</summary>
         public StepReport LastStep { get; private set; }
 
@@ -279,6 +282,7 @@ namespace Rivulet.Simulation
                 if (!container.Contains(fluid))
                     throw new FluidConfigurationException(new[] { $"'{name}': the initial fluid box (offset {fluidOffset}, size {fluidSize}) must lie inside the Fluid Boundary (size {boundary.Size})." });
             }
+            InitialFluidBounds = fluid;
             var positions = ParticlesFromBounds.Fill(fluid, rest);
             if (positions.Count == 0)
                 throw new FluidConfigurationException(new[] { $"'{name}': the initial fluid box holds no particle at spacing {rest:F4} m; make it larger or raise the quality." });

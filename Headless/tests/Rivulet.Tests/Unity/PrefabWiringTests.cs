@@ -1,0 +1,93 @@
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using System.Text.RegularExpressions;
+using NUnit.Framework;
+using Rivulet.UnityCheck;
+
+namespace Rivulet.Tests.Unity
+{
+    /// <summary>
+    /// The Fluid Body prefab is wired as a developer needs it on Play: one GameObject with the simulation,
+    /// collider, buoyancy, rendering and debug components, each m_Script pointing at the script of that name, and
+    /// the serialized references (shader library, boundary, surface and debug shaders, rim texture) set to the
+    /// right assets or sibling components. Also what the menu item creates and the samples' prefab instances.
+    /// </summary>
+    [Category("Unity")]
+    public sealed class PrefabWiringTests
+    {
+        const string PrefabPath = "Packages/com.rivulet.fluid/Prefabs/Fluid Body.prefab";
+        static readonly Regex Field = new(@"^  (?<name>\w+): (?<value>.*)$");
+        static readonly Regex Reference = new(@"\{fileID: (?<fileId>-?\d+)(, guid: (?<guid>[0-9a-f]+), type: (?<type>\d+))?\}");
+
+        static string Guid(string packageRelative) => MetaFiles.Guid(Path.Combine(Paths.PackageRoot, packageRelative + ".meta"));
+
+        /// <summary>MonoBehaviour blocks by the file name of their script, each with its fileID and top-level fields.</summary>
+        static Dictionary<string, (string FileId, Dictionary<string, string> Fields)> Components(string path)
+        {
+            var scripts = MetaFiles.Guids(new[] { Paths.PackageRoot });
+            var result = new Dictionary<string, (string, Dictionary<string, string>)>();
+            string fileId = null;
+            Dictionary<string, string> fields = null;
+            foreach (string line in File.ReadLines(path))
+            {
+                Match header = Regex.Match(line, @"^--- !u!(?<classId>\d+) &(?<fileId>-?\d+)");
+                if (header.Success)
+                {
+                    fileId = header.Groups["classId"].Value == "114" ? header.Groups["fileId"].Value : null;
+                    fields = fileId == null ? null : new Dictionary<string, string>();
+                    continue;
+                }
+                if (fields == null || !(Field.Match(line) is { Success: true } field))
+                    continue;
+                fields[field.Groups["name"].Value] = field.Groups["value"].Value;
+                if (field.Groups["name"].Value == "m_Script" && Reference.Match(field.Groups["value"].Value) is { Success: true } script
+                    && scripts.TryGetValue(script.Groups["guid"].Value, out string scriptPath))
+                    result[Path.GetFileNameWithoutExtension(scriptPath)] = (fileId, fields);
+            }
+            return result;
+        }
+
+        static Match Ref(Dictionary<string, string> fields, string name)
+        {
+            Assert.That(fields.ContainsKey(name), Is.True, $"field {name} is serialized");
+            Match m = Reference.Match(fields[name]);
+            Assert.That(m.Success, Is.True, $"{name} holds a reference");
+            return m;
+        }
+
+        [Test]
+        public void TheFluidBodyPrefabHasEveryComponentWired()
+        {
+            var components = Components(Path.Combine(Paths.ProjectRoot, PrefabPath));
+            Assert.That(components.Keys, Is.SupersetOf(new[] { "FluidBoundary", "FluidBody", "FluidColliders", "FluidBuoyancy", "ProceduralTexture", "RenderVolume", "FluidDebugView" }));
+
+            var body = components["FluidBody"].Fields;
+            Match shaders = Ref(body, "shaders");
+            Assert.That(shaders.Groups["guid"].Value, Is.EqualTo(Guid("Prefabs/Fluid Shaders.asset")), "FluidBody.shaders = the package's shader library");
+            Assert.That(shaders.Groups["fileId"].Value, Is.EqualTo("11400000"));
+            Assert.That(Ref(body, "boundary").Groups["fileId"].Value, Is.EqualTo(components["FluidBoundary"].FileId), "FluidBody.boundary = its sibling FluidBoundary");
+
+            var volume = components["RenderVolume"].Fields;
+            Assert.That(Ref(volume, "fluid").Groups["fileId"].Value, Is.EqualTo(components["FluidBody"].FileId));
+            Assert.That(Ref(volume, "rimGradient").Groups["fileId"].Value, Is.EqualTo(components["ProceduralTexture"].FileId));
+            Match surface = Ref(volume, "surfaceShader");
+            Assert.That(surface.Groups["guid"].Value, Is.EqualTo(Guid("Shaders/Rendering/FluidSurface.shader")));
+            Assert.That(surface.Groups["fileId"].Value, Is.EqualTo("4800000"), "a shader reference");
+
+            var debug = components["FluidDebugView"].Fields;
+            Assert.That(Ref(debug, "fluid").Groups["fileId"].Value, Is.EqualTo(components["FluidBody"].FileId));
+            Assert.That(Ref(debug, "debugShader").Groups["guid"].Value, Is.EqualTo(Guid("Shaders/Debug/FluidDebug.shader")));
+        }
+
+        [Test]
+        public void TheMenuItemCreatesThePrefabThatExists()
+        {
+            string menu = File.ReadAllText(Path.Combine(Paths.PackageRoot, "Editor", "FluidBodyMenu.cs"));
+            Match constant = Regex.Match(menu, @"PrefabPath = ""(?<path>[^""]+)""");
+            Assert.That(constant.Success, Is.True);
+            Assert.That(constant.Groups["path"].Value, Is.EqualTo(PrefabPath));
+            Assert.That(File.Exists(Path.Combine(Paths.ProjectRoot, PrefabPath)), Is.True);
+        }
+    }
+}

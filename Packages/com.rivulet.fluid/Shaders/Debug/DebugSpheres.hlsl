@@ -1,0 +1,40 @@
+// Debug view: particles as lit spheres (ray-traced sprites writing real depth, so they sort with the scene),
+// Lambert-shaded by the main light, coloured by speed (deep blue at rest to white at _FluidSpeedScale) or
+// grey for boundary particles. Works in player builds and in every pipeline: it uses only Rivulet's uniforms.
+
+#include "Packages/com.rivulet.fluid/Shaders/Include/FluidSprites.hlsl"
+
+float4 _FluidLightDirection;   // view space, towards the light
+float _FluidSpeedScale;
+
+struct DebugSphereOutput
+{
+    float4 colour : SV_Target;
+    float depth : SV_Depth;
+};
+
+float3 DebugSpeedColour(float t)
+{
+    t = saturate(t);
+    return t < 0.5 ? lerp(float3(0.10, 0.30, 0.75), float3(0.15, 0.85, 0.95), t * 2.0)
+                   : lerp(float3(0.15, 0.85, 0.95), float3(1.0, 1.0, 1.0), t * 2.0 - 1.0);
+}
+
+DebugSphereOutput DebugSphereFragment(FluidSpriteVaryings input)
+{
+    float3 hit, normal;
+    float chord;
+    if (!FluidTraceSphere(input, hit, normal, chord))
+        discard;
+#if defined(FLUID_BOUNDARY_PARTICLES)
+    float3 albedo = float3(0.55, 0.56, 0.58);
+#else
+    float3 albedo = DebugSpeedColour(length(_FluidParticles[input.particle].velocity) / max(_FluidSpeedScale, 1e-4));
+#endif
+    float lambert = saturate(dot(normal, _FluidLightDirection.xyz));
+    float4 clip = mul(_FluidViewToClip, float4(hit, 1.0));
+    DebugSphereOutput output;
+    output.colour = float4(albedo * (0.3 + 0.7 * lambert), 1.0);
+    output.depth = clip.z / clip.w;
+    return output;
+}
