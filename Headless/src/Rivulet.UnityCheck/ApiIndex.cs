@@ -7,7 +7,7 @@ namespace Rivulet.UnityCheck
 {
     /// <summary>
     /// One API index file: lines "DeclaringType | kind | signature[ | #if CONDITION]". Members are looked up by
-    /// their first three columns, exactly as written.
+    /// their first three columns, exactly as written (type lines up to the order of their interfaces).
     /// </summary>
     public sealed class ApiIndex
     {
@@ -35,7 +35,7 @@ namespace Rivulet.UnityCheck
                 {
                     if (raw.Length == 0 || raw.StartsWith("#", StringComparison.Ordinal))
                         continue;
-                    lines.Add(Key(raw));
+                    lines.Add(Normalised(Key(raw)));
                 }
                 return Loaded[path] = new ApiIndex(path, lines);
             }
@@ -50,7 +50,25 @@ namespace Rivulet.UnityCheck
             return string.Join(" | ", parts.Take(3));
         }
 
-        public bool Contains(string line) => members.Contains(Key(line));
+        public bool Contains(string line) => members.Contains(Normalised(Key(line)));
+
+        /// <summary>
+        /// A type line with the interfaces after its base class in a fixed order: C# does not care about that order,
+        /// and two releases of one package list them differently (Test Framework 1.1.33 and 1.4.6 on UnityTest).
+        /// Every other line compares exactly as written.
+        /// </summary>
+        static string Normalised(string key)
+        {
+            string[] parts = key.Split(" | ");
+            if (parts[1] != "type")
+                return key;
+            int colon = parts[2].IndexOf(" : ", StringComparison.Ordinal);
+            if (colon < 0 || parts[2].IndexOf(" where ", StringComparison.Ordinal) >= 0 || parts[2].IndexOf('<', colon) >= 0)
+                return key;
+            string[] bases = parts[2][(colon + 3)..].Split(", ");
+            string ordered = string.Join(", ", bases.Take(1).Concat(bases.Skip(1).OrderBy(b => b, StringComparer.Ordinal)));
+            return $"{parts[0]} | {parts[1]} | {parts[2][..colon]} : {ordered}";
+        }
 
         /// <summary>Index lines of the same declaring type and kind whose signature mentions <paramref name="name"/>, to suggest a fix.</summary>
         public IEnumerable<string> Similar(string line, string name) =>

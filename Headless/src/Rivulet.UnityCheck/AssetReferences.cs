@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using System.Text.RegularExpressions;
 
 namespace Rivulet.UnityCheck
 {
@@ -13,6 +14,9 @@ namespace Rivulet.UnityCheck
     public static class AssetReferences
     {
         static readonly string[] SerializedExtensions = { ".prefab", ".unity", ".mat", ".asset" };
+
+        /// <summary>A reference to an object of the same file: {fileID: N} without a guid.</summary>
+        static readonly Regex LocalReference = new(@"\{fileID: (?<fileId>-?\d+)\}");
 
         public static IEnumerable<string> SerializedFiles(IEnumerable<string> roots) =>
             roots.Where(Directory.Exists).SelectMany(r => Directory.EnumerateFiles(r, "*", SearchOption.AllDirectories))
@@ -26,6 +30,15 @@ namespace Rivulet.UnityCheck
             foreach (string file in SerializedFiles(yamlRoots))
             {
                 UnityYaml yaml = UnityYaml.Load(file);
+                var blocks = new HashSet<string>(yaml.Objects.Select(o => o.FileId), StringComparer.Ordinal);
+                int lineNumber = 0;
+                foreach (string line in File.ReadLines(file))
+                {
+                    lineNumber++;
+                    foreach (Match local in LocalReference.Matches(line))
+                        if (local.Groups["fileId"].Value != "0" && !blocks.Contains(local.Groups["fileId"].Value))
+                            problems.Add($"{file}({lineNumber}): fileID {local.Groups["fileId"].Value} names no object in this file; the reference will be missing in Unity.");
+                }
                 foreach (YamlReference reference in yaml.References)
                 {
                     if (reference.Type == 0 || reference.IsBuiltIn)

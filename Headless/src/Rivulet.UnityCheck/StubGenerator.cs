@@ -178,6 +178,7 @@ namespace Rivulet.UnityCheck
             if (colon < 0 || kind == "enum")
                 return signature;
             var bases = SplitTopLevel(head[(colon + 3)..], ',').Select(b => b.Trim()).ToList();
+            bool Known(string name) => allTypes.Any(t => t == name || t.EndsWith("." + name, StringComparison.Ordinal));
             var kept = bases.Where((b, i) =>
             {
                 string name = StripGenerics(b);
@@ -185,7 +186,13 @@ namespace Rivulet.UnityCheck
                 bool looksLikeInterface = simple.Length > 1 && simple[0] == 'I' && char.IsUpper(simple[1]);
                 if (!looksLikeInterface)
                     return true;
-                return simple == "IDisposable" || allTypes.Any(t => t == name || t.EndsWith("." + name, StringComparison.Ordinal));
+                return simple == "IDisposable" || Known(name);
+            }).Select(b =>
+            {
+                // An attribute deriving from another assembly's attribute (the Test Framework's UnityTest from
+                // NUnit's CombiningStrategyAttribute): the stub derives from Attribute, which is all C# needs to apply it.
+                string name = StripGenerics(b);
+                return name.EndsWith("Attribute", StringComparison.Ordinal) && name != "Attribute" && !Known(name) ? "System.Attribute" : b;
             }).ToList();
             return head[..colon] + (kept.Count > 0 ? " : " + string.Join(", ", kept) : "") + constraints;
         }

@@ -60,7 +60,7 @@ namespace Rivulet.Tests.Unity
                 File.WriteAllText(Path.Combine(root, "Runtime", "A.cs.meta"), "fileFormatVersion: 2\nguid: 11111111111111111111111111111111\nMonoImporter:\n");
                 File.WriteAllText(Path.Combine(root, "Runtime", "B.cs"), "class B {}");
                 File.WriteAllText(Path.Combine(root, "Runtime", "Gone.cs.meta"), "fileFormatVersion: 2\nguid: 22222222222222222222222222222222\nMonoImporter:\n");
-                File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset"), "--- !u!114 &11400000\nMonoBehaviour:\n  m_Script: {fileID: 11500000, guid: 33333333333333333333333333333333, type: 3}\n");
+                File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset"), "--- !u!114 &11400000\nMonoBehaviour:\n  m_Script: {fileID: 11500000, guid: 33333333333333333333333333333333, type: 3}\n  sibling: {fileID: 42}\n");
                 File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset.meta"), "fileFormatVersion: 2\nguid: 4444444444444444444444444444444G\nNativeFormatImporter:\n");
                 Directory.CreateDirectory(Path.Combine(root, "Runtime", "Empty"));
                 File.WriteAllText(Path.Combine(root, "Runtime", "Empty.meta"), "fileFormatVersion: 2\nguid: 55555555555555555555555555555555\nfolderAsset: yes\nDefaultImporter:\n");
@@ -71,7 +71,9 @@ namespace Rivulet.Tests.Unity
                 Assert.That(meta, Has.Some.Contains("orphan .meta"));
                 Assert.That(meta, Has.Some.Contains("32 lowercase hexadecimal"));
                 Assert.That(meta, Has.Some.Contains("Empty: empty folder"));
-                Assert.That(AssetReferences.Problems(new[] { root }, new[] { root }), Has.Some.Contains("GUID 33333333333333333333333333333333 does not resolve"));
+                var references = AssetReferences.Problems(new[] { root }, new[] { root });
+                Assert.That(references, Has.Some.Contains("GUID 33333333333333333333333333333333 does not resolve"));
+                Assert.That(references, Has.Some.Contains("fileID 42 names no object in this file"));
             }
             finally
             {

@@ -11,8 +11,9 @@ namespace Rivulet.Rendering
     /// <see cref="SurfaceRecorder"/> (sphere depth, thickness, bilateral smoothing, normals, composite) from the
     /// body's stable particle copy. Built-in RP: one CommandBuffer per rendering camera at
     /// CameraEvent.BeforeForwardAlpha, added and removed by this component only, with a copy of the camera
-    /// colour for refraction. URP: the optional Rivulet.Fluid.Urp assembly registers a <see cref="IPipelineHook"/>
-    /// that enqueues a render pass instead, without editing the renderer asset.
+    /// colour for refraction. Scriptable pipelines: an <see cref="IPipelineHook"/> (the seam the URP assembly will
+    /// fill, enqueuing a render pass without editing the renderer asset) records the same passes through
+    /// <see cref="Record"/>; none ships in 0.1.0, so under URP the component disables itself with a message.
     /// </summary>
     [AddComponentMenu("Rivulet/Render Volume")]
     public sealed class RenderVolume : MonoBehaviour
@@ -103,6 +104,9 @@ namespace Rivulet.Rendering
         string problem;
         bool builtIn;
 
+        /// <summary>The surface shader this volume draws with (wired in the prefab).</summary>
+        public Shader SurfaceShader => surfaceShader;
+
         /// <summary>Why nothing is drawn, or null.</summary>
         public string Problem => problem;
 
@@ -164,7 +168,7 @@ namespace Rivulet.Rendering
             formats = chosen.Value;
             RenderPipelineAsset pipeline = GraphicsSettings.currentRenderPipeline;
             if (pipeline != null && (PipelineHook == null || !PipelineHook.Handles(pipeline)))
-                return $"Render Volume supports the Built-in RP and URP; the active pipeline '{pipeline.name}' is neither (or the Rivulet.Fluid.Urp assembly did not compile).";
+                return $"Render Volume draws with the Built-in RP in this release; the active pipeline '{pipeline.name}' has no Rivulet pass yet (URP's comes in a later version). The simulation itself runs under any pipeline.";
             return null;
         }
 

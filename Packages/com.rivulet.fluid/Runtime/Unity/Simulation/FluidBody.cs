@@ -131,6 +131,9 @@ namespace Rivulet.Simulation
         /// <summary>Raised every frame before the substeps, with the frame time about to be simulated (obstacles update here).</summary>
         public event Action<FluidBody, float> BeforeStep;
 
+        /// <summary>The compute shaders the body runs (the package's Fluid Shaders asset in the prefab).</summary>
+        public FluidShaderLibrary Shaders => shaders;
+
         /// <summary>The running solver, or null while disabled or after an error (see <see cref="Problem"/>).</summary>
         public FluidSolver Solver => solver;
 
