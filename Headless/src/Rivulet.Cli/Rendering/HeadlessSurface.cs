@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.IO;
+using System.Linq;
 using System.Numerics;
 using Rivulet.Core.Gpu;
 using Rivulet.Core.Rendering;
@@ -24,6 +25,7 @@ namespace Rivulet.Cli.Rendering
         readonly Dictionary<int, string> names = new();
         readonly Dictionary<string, object> values = new(StringComparer.Ordinal);
         readonly Dictionary<string, SurfaceTarget> textures = new(StringComparer.Ordinal);
+        readonly Dictionary<string, VulkanRenderTarget> externalTextures = new(StringComparer.Ordinal);
         readonly VulkanGraphicsProgram[] programs;
         readonly RenderState[] states;
         readonly Dictionary<SurfaceTarget, VulkanRenderTarget> targets = new();
@@ -34,7 +36,8 @@ namespace Rivulet.Cli.Rendering
 
         /// <param name="width">Camera target width.</param>
         /// <param name="reducedWidth">Width of the depth, thickness and normal targets.</param>
-        public HeadlessSurface(VulkanGpuDevice device, int width, int height, int reducedWidth, int reducedHeight)
+        /// <param name="keywords">multi_compile keywords to enable in the passes that declare them (as Material.EnableKeyword).</param>
+        public HeadlessSurface(VulkanGpuDevice device, int width, int height, int reducedWidth, int reducedHeight, IReadOnlyCollection<string> keywords = null)
         {
             this.device = device ?? throw new ArgumentNullException(nameof(device));
             if (width < 1 || height < 1 || reducedWidth < 1 || reducedHeight < 1)
@@ -56,7 +59,11 @@ namespace Rivulet.Cli.Rendering
                     ShaderLabPass pass = shader.Passes[i];
                     if (pass.Name != ((SurfacePass)i).ToString())
                         throw new GpuException($"{ShaderPath}: pass {i} is '{pass.Name}' but SurfacePass {i} is {(SurfacePass)i}; keep them in the same order.");
-                    programs[i] = device.LoadGraphicsProgram(pass.Program, pass.VertexEntry, pass.FragmentEntry);
+                    Dictionary<string, string> defines = null;
+                    foreach (string keyword in pass.Keywords)
+                        if (keywords != null && keywords.Contains(keyword))
+                            (defines ??= new Dictionary<string, string>())[keyword] = "1";
+                    programs[i] = device.LoadGraphicsProgram(pass.Program, pass.VertexEntry, pass.FragmentEntry, defines);
                     states[i] = StateOf(pass);
                 }
                 targets[SurfaceTarget.EyeDepth] = device.CreateRenderTarget("EyeDepth", reducedWidth, reducedHeight, RenderTargetFormat.R32Float);
@@ -93,6 +100,16 @@ namespace Rivulet.Cli.Rendering
 
         /// <summary>The particle buffer the sprites read (_FluidParticles).</summary>
         public void SetParticles(IGpuBuffer buffer) => particles = buffer;
+
+        /// <summary>
+        /// Positions for the FLUID_POSITIONS_FROM_TEXTURE variant: one particle per texel, row-major,
+        /// <paramref name="width"/> texels per row (what PositionTexture.compute writes in Unity).
+        /// </summary>
+        public void SetPositionTexture(VulkanRenderTarget texture, int width)
+        {
+            externalTextures["_FluidPositionTex"] = texture;
+            values["_FluidPositionTexWidth"] = (float)width;
+        }
 
         /// <summary>The render state ShaderLab's pass lines ask for, on a reversed-Z device.</summary>
         public static RenderState StateOf(ShaderLabPass pass)
@@ -163,6 +180,11 @@ namespace Rivulet.Cli.Rendering
             }
             foreach (string name in program.TextureNames)
             {
+                if (externalTextures.TryGetValue(name, out VulkanRenderTarget external))
+                {
+                    program.SetTexture(name, external, TextureFilter.Point);
+                    continue;
+                }
                 if (!textures.TryGetValue(name, out SurfaceTarget source))
                     throw new GpuException($"{program.Name} samples '{name}' but the recorder never bound it.");
                 program.SetTexture(name, targets[source], FilterOf(source));

@@ -50,7 +50,7 @@ namespace Rivulet.Cli.Scenes
         };
 
         /// <summary>The particle radius that gives about <paramref name="count"/> particles in <paramref name="volume"/> m^3 of fluid.</summary>
-        protected static float RadiusFor(int count, float volume) => 0.5f * MathF.Cbrt(volume / count);
+        protected static float RadiusFor(int count, float volume) => QualityPresets.RadiusFor(volume, count);
     }
 
     /// <summary>The seed's first test: a cube of fluid in a larger box, an impulse fired inside it after it settles a moment.</summary>

@@ -106,6 +106,50 @@ namespace Rivulet.Tests.Rendering
         }
 
         [Test]
+        public void TheTextureFedVariantDrawsTheSameSpheres()
+        {
+            // Positions exactly representable in half floats, so the 16-bit position texture holds them exactly.
+            const int size = 48;
+            var positions = new[] { new Vector3(0f, 0f, -2f), new Vector3(0.25f, 0.125f, -2.5f), new Vector3(-0.375f, -0.25f, -3f), new Vector3(0.5f, -0.5f, -4f), new Vector3(-0.5f, 0.375f, -2.25f) };
+            Matrix4x4 projection = HeadlessCamera.Perspective(0.9f, 1f, 0.1f, 10f);
+            SurfaceView view = HeadlessCamera.View(Matrix4x4.Identity, projection, false, size, size);
+            const int width = 2;   // two texels per row: exercises the row-major addressing
+            float[] texels = new float[width * 3 * 4];
+            for (int i = 0; i < positions.Length; i++)
+            {
+                texels[i * 4] = positions[i].X;
+                texels[i * 4 + 1] = positions[i].Y;
+                texels[i * 4 + 2] = positions[i].Z;
+                texels[i * 4 + 3] = 1f;
+            }
+
+            float[] Depth(HeadlessSurface surface)
+            {
+                var recorder = new SurfaceRecorder(surface);
+                recorder.SetCamera(surface, view, Unsmoothed(), positions.Length, 0.2f);
+                recorder.DrawDepth(surface, positions.Length);
+                return surface.Target(SurfaceTarget.EyeDepth).ReadPixels();
+            }
+
+            using IGpuBuffer particles = Particles(positions);
+            float[] fromBuffer, fromTexture;
+            using (var surface = new HeadlessSurface(gpu, size, size, size, size))
+            {
+                surface.SetParticles(particles);
+                fromBuffer = Depth(surface);
+            }
+            using (var surface = new HeadlessSurface(gpu, size, size, size, size, new[] { "FLUID_POSITIONS_FROM_TEXTURE" }))
+            using (VulkanRenderTarget texture = gpu.CreateRenderTarget("Positions", width, 3, RenderTargetFormat.R16G16B16A16Float))
+            {
+                texture.Upload(texels);
+                surface.SetPositionTexture(texture, width);
+                fromTexture = Depth(surface);
+            }
+            Assert.That(fromBuffer.Count(d => d > 0f), Is.GreaterThan(100), "the spheres cover the image");
+            Assert.That(fromTexture, Is.EqualTo(fromBuffer), "same depth image from the texture as from the buffer");
+        }
+
+        [Test]
         public void TheNearestSphereWinsTheDepthTest()
         {
             const int size = 32;

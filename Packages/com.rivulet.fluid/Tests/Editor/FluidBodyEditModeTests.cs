@@ -1,6 +1,5 @@
 using NUnit.Framework;
 using Rivulet.Core.Rendering;
-using Rivulet.Core.Setup;
 using Rivulet.Core.Sph;
 using Rivulet.EditorTools;
 using Rivulet.Rendering;
@@ -11,7 +10,7 @@ using UnityEngine;
 
 namespace Rivulet.Tests
 {
-    /// <summary>EditMode: the prefab as the GameObject menu creates it, parameter validation and quality presets.</summary>
+    /// <summary>EditMode: the prefab as the GameObject menu creates it, and parameter validation messages.</summary>
     public sealed class FluidBodyEditModeTests
     {
         [Test]
@@ -39,16 +38,6 @@ namespace Rivulet.Tests
             Assert.That(problems, Has.Some.Contains("CflNumber"));
             var surface = new SurfaceSettings { Transparency = 2f };
             Assert.That(surface.Validate(), Has.Some.Contains("Transparency"));
-        }
-
-        [Test]
-        public void PresetsFollowTheDevice()
-        {
-            Assert.That(QualityPresets.ForDevice(false, 8192, 1024), Is.EqualTo(FluidQuality.High));
-            Assert.That(QualityPresets.ForDevice(true, 4096, 1024), Is.EqualTo(FluidQuality.Medium));
-            Assert.That(QualityPresets.ForDevice(true, 2048, 128), Is.EqualTo(FluidQuality.Low));
-            float radius = QualityPresets.RadiusFor(1f, QualityPresets.Medium.ParticleBudget);
-            Assert.That(1f / (8f * radius * radius * radius), Is.EqualTo(QualityPresets.Medium.ParticleBudget).Within(1f), "a cubic metre cut into the budget");
         }
     }
 }

@@ -96,6 +96,7 @@ namespace Rivulet.Rendering
         static readonly int SceneCopyId = Shader.PropertyToID("_FluidSceneColorCopy");
 
         CameraCommandBuffers cameraBuffers;
+        PositionTextureFeed positionFeed;
         readonly SurfaceSettings settings = new SurfaceSettings();
         CommandBufferSurface surface;
         SurfaceRecorder recorder;
@@ -126,6 +127,12 @@ namespace Rivulet.Rendering
                 return;
             }
             material = new Material(surfaceShader) { name = "Rivulet Fluid Surface", hideFlags = HideFlags.HideAndDontSave };
+            if (SystemInfo.maxComputeBufferInputsVertex < 1)
+            {
+                // OpenGL ES without vertex-stage storage buffers: positions through a texture (a shader variant).
+                positionFeed = new PositionTextureFeed(fluid.Shaders.Find(PositionTextureFeed.ProgramName));
+                material.EnableKeyword(PositionTextureFeed.Keyword);
+            }
             surface = new CommandBufferSurface();
             recorder = new SurfaceRecorder(surface);
             RenderPipelineAsset pipeline = GraphicsSettings.currentRenderPipeline;
@@ -140,6 +147,8 @@ namespace Rivulet.Rendering
         {
             cameraBuffers?.Dispose();
             cameraBuffers = null;
+            positionFeed?.Dispose();
+            positionFeed = null;
             if (!builtIn && PipelineHook != null && material != null)
                 PipelineHook.Unregister(this);
             if (material != null)
@@ -161,7 +170,12 @@ namespace Rivulet.Rendering
             if (!surfaceShader.isSupported)
                 return $"The fluid surface shader is not supported on {SystemInfo.graphicsDeviceName} ({SystemInfo.graphicsDeviceType}); it needs shader model 4.5.";
             if (SystemInfo.maxComputeBufferInputsVertex < 1)
-                return $"{SystemInfo.graphicsDeviceName} reads no storage buffers in vertex shaders (common on OpenGL ES); the texture-fed sprite variant (FLUID_POSITIONS_FROM_TEXTURE) is not wired up yet, so the surface is off. Use Vulkan on this device.";
+            {
+                if (!PositionTextureFeed.IsSupported)
+                    return $"{SystemInfo.graphicsDeviceName} reads no storage buffers in vertex shaders and cannot write float textures from compute, so the surface cannot get the particles; use Vulkan on this device.";
+                if (fluid.Shaders == null || fluid.Shaders.Find(PositionTextureFeed.ProgramName) == null)
+                    return $"The Fluid Body's shader library has no '{PositionTextureFeed.ProgramName}' compute shader, which this device needs (its vertex stage reads no storage buffers); re-assign the package's Fluid Shaders asset.";
+            }
             SurfaceFormats? chosen = SurfaceFormats.ForDevice(out string formatProblem);
             if (chosen == null)
                 return formatProblem;
@@ -214,7 +228,10 @@ namespace Rivulet.Rendering
                     camera.pixelWidth,
                     camera.pixelHeight,
                     startsAtTop && !cameraIsTexture ? 1f : 0f);
-                cmd.SetGlobalBuffer(ParticlesId, particles);
+                if (positionFeed != null)
+                    positionFeed.Record(cmd, particles, fluid.ParticleCount);
+                else
+                    cmd.SetGlobalBuffer(ParticlesId, particles);
                 surface.Begin(cmd, material, rimGradient != null ? rimGradient.Texture : null, cameraColor, sceneColor, sceneDepth, width, height, formats);
                 Vector3 light = mainLight != null && mainLight.isActiveAndEnabled ? -mainLight.transform.forward : Vector3.zero;
                 try
