@@ -11,9 +11,9 @@ namespace Rivulet.Rendering
     /// <see cref="SurfaceRecorder"/> (sphere depth, thickness, bilateral smoothing, normals, composite) from the
     /// body's stable particle copy. Built-in RP: one CommandBuffer per rendering camera at
     /// CameraEvent.BeforeForwardAlpha, added and removed by this component only, with a copy of the camera
-    /// colour for refraction. Scriptable pipelines: an <see cref="IPipelineHook"/> (the seam the URP assembly will
-    /// fill, enqueuing a render pass without editing the renderer asset) records the same passes through
-    /// <see cref="Record"/>; none ships in 0.1.0, so under URP the component disables itself with a message.
+    /// colour for refraction. Scriptable pipelines (URP 14 and 17): <see cref="EndOfCameraSurface"/> draws the
+    /// same passes after each camera renders, without editing the renderer asset; a URP render pass can replace it
+    /// through <see cref="PipelineHook"/>.
     /// </summary>
     [AddComponentMenu("Rivulet/Render Volume")]
     public sealed class RenderVolume : MonoBehaviour
@@ -28,8 +28,11 @@ namespace Rivulet.Rendering
             void Unregister(RenderVolume volume);
         }
 
-        /// <summary>The scriptable pipeline integration, if one is compiled in (URP).</summary>
-        public static IPipelineHook PipelineHook { get; set; }
+        /// <summary>
+        /// How scriptable pipelines draw the volumes: <see cref="EndOfCameraSurface"/> unless something better (a
+        /// URP render pass) is installed.
+        /// </summary>
+        public static IPipelineHook PipelineHook { get; set; } = new EndOfCameraSurface();
 
         [Tooltip("The fluid to draw.")]
         [SerializeField] FluidBody fluid = null;
@@ -182,13 +185,25 @@ namespace Rivulet.Rendering
             formats = chosen.Value;
             RenderPipelineAsset pipeline = GraphicsSettings.currentRenderPipeline;
             if (pipeline != null && (PipelineHook == null || !PipelineHook.Handles(pipeline)))
-                return $"Render Volume draws with the Built-in RP in this release; the active pipeline '{pipeline.name}' has no Rivulet pass yet (URP's comes in a later version). The simulation itself runs under any pipeline.";
+                return $"Render Volume has no way to draw with the active pipeline '{pipeline.name}' (RenderVolume.PipelineHook was replaced by one that does not handle it). The simulation itself runs under any pipeline.";
             return null;
         }
 
         void RecordBuiltIn(Camera camera, CommandBuffer cmd)
         {
             camera.depthTextureMode |= DepthTextureMode.Depth;
+            // The camera renders through an intermediate texture when it has one, HDR or MSAA.
+            RecordOnCamera(camera, cmd, BuiltinRenderTextureType.Depth, camera.targetTexture != null || camera.allowHDR || camera.allowMSAA);
+        }
+
+        /// <summary>
+        /// Records this volume onto <paramref name="camera"/>'s target: a copy of the camera colour for refraction
+        /// (when Refract Scene is on), then the surface passes. <paramref name="sceneDepth"/> is the scene's depth
+        /// texture, which hides fluid behind opaque objects; <paramref name="cameraIsTexture"/>: the target is a
+        /// render texture rather than the back buffer.
+        /// </summary>
+        public void RecordOnCamera(Camera camera, CommandBuffer cmd, RenderTargetIdentifier sceneDepth, bool cameraIsTexture)
+        {
             RenderTargetIdentifier sceneColor = new RenderTargetIdentifier(Texture2D.blackTexture);
             if (refractScene)
             {
@@ -196,8 +211,7 @@ namespace Rivulet.Rendering
                 cmd.Blit(BuiltinRenderTextureType.CameraTarget, SceneCopyId);
                 sceneColor = SceneCopyId;
             }
-            bool intoTexture = camera.targetTexture != null || camera.allowHDR || camera.allowMSAA;
-            Record(cmd, camera, BuiltinRenderTextureType.CameraTarget, sceneColor, BuiltinRenderTextureType.Depth, intoTexture, refractScene);
+            Record(cmd, camera, BuiltinRenderTextureType.CameraTarget, sceneColor, sceneDepth, cameraIsTexture, refractScene);
             if (refractScene)
                 cmd.ReleaseTemporaryRT(SceneCopyId);
         }

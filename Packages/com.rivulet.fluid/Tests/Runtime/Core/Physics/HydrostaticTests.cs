@@ -17,7 +17,7 @@ namespace Rivulet.Tests.Physics
     /// a denser packing (SPH's rest state is not a cubic lattice), so the first second runs with velocity damping;
     /// the second runs with the undamped solver, which must keep the fluid at rest (v_rms below 1% of sqrt(g H)).
     /// Then the bulk density is within 1% of rho0, the pressure falls with height at rho0 g within 5%, and no
-    /// particle has left the tank. (Walled tanks are exercised by the buoyancy and dam-break tests.)
+    /// particle has left the tank. (Walled tanks are exercised by the dam-break and moving-box tests.)
     /// </summary>
     [Category("Physics")]
     public sealed class HydrostaticTests

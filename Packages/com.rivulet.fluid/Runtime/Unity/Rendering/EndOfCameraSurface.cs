@@ -1,0 +1,59 @@
+using System.Collections.Generic;
+using UnityEngine;
+using UnityEngine.Rendering;
+
+namespace Rivulet.Rendering
+{
+    /// <summary>
+    /// Draws registered Render Volumes under a scriptable render pipeline (URP) without touching the renderer
+    /// asset: after each camera renders (RenderPipelineManager.endCameraRendering), one command buffer with every
+    /// volume's passes runs on its target through ScriptableRenderContext.ExecuteCommandBuffer. It uses only
+    /// engine API that exists in 2022.3 and Unity 6, so it works with URP 14 and URP 17 alike (RenderGraph or
+    /// not). What it cannot do: sit between URP's opaque and transparent passes (the fluid lands after
+    /// post-processing) or see URP's depth texture (scene objects do not hide the fluid). A URP render pass
+    /// injected with EnqueuePass will replace it once URP's pass API can be checked here.
+    /// </summary>
+    public sealed class EndOfCameraSurface : RenderVolume.IPipelineHook
+    {
+        readonly List<RenderVolume> volumes = new List<RenderVolume>();
+        CommandBuffer cmd;
+        bool subscribed;
+
+        public bool Handles(RenderPipelineAsset pipeline) => pipeline != null;
+
+        public void Register(RenderVolume volume)
+        {
+            if (!volumes.Contains(volume))
+                volumes.Add(volume);
+            if (subscribed)
+                return;
+            cmd = new CommandBuffer { name = "Rivulet Fluid Surface (end of camera)" };
+            RenderPipelineManager.endCameraRendering += OnEndCamera;
+            subscribed = true;
+        }
+
+        public void Unregister(RenderVolume volume)
+        {
+            volumes.Remove(volume);
+            if (volumes.Count > 0 || !subscribed)
+                return;
+            RenderPipelineManager.endCameraRendering -= OnEndCamera;
+            subscribed = false;
+            cmd.Release();
+            cmd = null;
+        }
+
+        void OnEndCamera(ScriptableRenderContext context, Camera camera)
+        {
+            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
+                return;
+            cmd.Clear();
+            // No scene depth here: a 1x1 texture at the far plane in this device's depth convention.
+            Texture far = SystemInfo.usesReversedZBuffer ? Texture2D.blackTexture : Texture2D.whiteTexture;
+            foreach (RenderVolume volume in volumes)
+                volume.RecordOnCamera(camera, cmd, new RenderTargetIdentifier(far), camera.targetTexture != null);   // after URP's final blit: the back buffer unless the camera has a target texture
+            context.ExecuteCommandBuffer(cmd);
+            context.Submit();
+        }
+    }
+}
