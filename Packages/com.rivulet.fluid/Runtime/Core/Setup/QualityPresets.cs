@@ -17,23 +17,22 @@ namespace Rivulet.Core.Setup
         Custom = 4,
     }
 
-    /// <summary>The particle budget and the debug-view sphere of each quality level.</summary>
+    /// <summary>
+    /// The particle budget of a quality level. (The debug view needs no per-quality sphere mesh: it draws
+    /// ray-traced sphere impostors, exact at any size, from the same six-vertex sprites as the surface.)
+    /// </summary>
     public readonly struct QualityPreset
     {
-        public QualityPreset(FluidQuality quality, int particleBudget, int debugSphereSubdivisions)
+        public QualityPreset(FluidQuality quality, int particleBudget)
         {
             Quality = quality;
             ParticleBudget = particleBudget;
-            DebugSphereSubdivisions = debugSphereSubdivisions;
         }
 
         public FluidQuality Quality { get; }
 
         /// <summary>Particles the initial fluid volume is cut into (the radius follows from the volume).</summary>
         public int ParticleBudget { get; }
-
-        /// <summary>Subdivisions of the instanced debug sphere: 1 (80 triangles) on phones, 3 (1,280) on desktops.</summary>
-        public int DebugSphereSubdivisions { get; }
     }
 
     /// <summary>
@@ -43,9 +42,9 @@ namespace Rivulet.Core.Setup
     /// </summary>
     public static class QualityPresets
     {
-        public static readonly QualityPreset Low = new QualityPreset(FluidQuality.Low, 8192, 1);
-        public static readonly QualityPreset Medium = new QualityPreset(FluidQuality.Medium, 16384, 2);
-        public static readonly QualityPreset High = new QualityPreset(FluidQuality.High, 65536, 3);
+        public static readonly QualityPreset Low = new QualityPreset(FluidQuality.Low, 8192);
+        public static readonly QualityPreset Medium = new QualityPreset(FluidQuality.Medium, 16384);
+        public static readonly QualityPreset High = new QualityPreset(FluidQuality.High, 65536);
 
         public static QualityPreset Get(FluidQuality quality) => quality switch
         {

@@ -58,8 +58,7 @@ namespace Rivulet.Core.Solver
             warning = scene.Warning;
             var problems = new List<string>(scene.Parameters?.Validate() ?? new[] { "Parameters are missing." });
             ValidateScene(scene, problems);
-            if (!gpu.Capabilities.SupportsCompute)
-                problems.Add($"{gpu.Capabilities.DeviceName} has no compute shaders.");
+            problems.AddRange(GpuRequirements.Problems(gpu.Capabilities));
             if (problems.Count > 0)
                 throw new FluidConfigurationException(problems);
 

@@ -1,5 +1,6 @@
 using Rivulet.Core.Rendering;
 using UnityEngine;
+using UnityEngine.Experimental.Rendering;
 using UnityEngine.Rendering;
 using Matrix4x4 = System.Numerics.Matrix4x4;
 using Vector4 = System.Numerics.Vector4;
@@ -136,6 +137,13 @@ namespace Rivulet.Rendering
 
         public RenderTextureFormat Normals { get; }
 
+        static bool CanBlendHalfFloat() =>
+#if UNITY_6000_0_OR_NEWER
+            SystemInfo.IsFormatSupported(GraphicsFormat.R16_SFloat, GraphicsFormatUsage.Blend);
+#else
+            SystemInfo.IsFormatSupported(GraphicsFormat.R16_SFloat, FormatUsage.Blend);
+#endif
+
         /// <summary>
         /// Eye depth in 32-bit float where supported (half floats lose millimetres at a few metres), thickness
         /// and normals in half floats, which OpenGL ES can blend with EXT_color_buffer_half_float (32-bit float
@@ -149,6 +157,11 @@ namespace Rivulet.Rendering
             if (!half || !half4)
             {
                 problem = $"{SystemInfo.graphicsDeviceName} cannot render into half-float textures (RHalf, ARGBHalf), which the fluid surface needs.";
+                return null;
+            }
+            if (!CanBlendHalfFloat())
+            {
+                problem = $"{SystemInfo.graphicsDeviceName} cannot blend into half-float textures, which the thickness pass adds into (OpenGL ES needs EXT_color_buffer_half_float).";
                 return null;
             }
             RenderTextureFormat depth = SystemInfo.SupportsRenderTextureFormat(RenderTextureFormat.RFloat) ? RenderTextureFormat.RFloat : RenderTextureFormat.RHalf;

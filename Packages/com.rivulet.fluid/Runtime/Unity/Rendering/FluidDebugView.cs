@@ -10,8 +10,9 @@ namespace Rivulet.Rendering
     /// <summary>
     /// Debug views that work in player builds: the simulation bounds, the initial fluid box and the hash grid's
     /// floor as lines (the seed's DrawLines), and fluid or boundary particles as lit spheres (ray-traced sprites
-    /// writing depth, fluid coloured by speed). Drawn from a per-camera command buffer after opaque geometry with
-    /// Rivulet's own matrices, so nothing depends on a pipeline's shader library. Built-in RP.
+    /// writing depth, fluid coloured by speed). Drawn with Rivulet's own matrices, so nothing depends on a
+    /// pipeline's shader library: from a per-camera command buffer after opaque geometry in the Built-in RP, after
+    /// each camera renders under a scriptable pipeline (URP).
     /// </summary>
     [AddComponentMenu("Rivulet/Fluid Debug View")]
     public sealed class FluidDebugView : MonoBehaviour
@@ -48,6 +49,8 @@ namespace Rivulet.Rendering
 
         readonly List<DebugLineVertex> lineVertices = new List<DebugLineVertex>();
         CameraCommandBuffers cameraBuffers;
+        CommandBuffer pipelineBuffer;
+        System.Action<ScriptableRenderContext, Camera> onEndCamera;
         Material fluidMaterial, boundaryMaterial;
         GraphicsBuffer lines;
         int lineCount;
@@ -68,15 +71,28 @@ namespace Rivulet.Rendering
             if (fluid.Solver != null)
                 OnSolverCreated(fluid);
             if (GraphicsSettings.currentRenderPipeline == null)
+            {
                 cameraBuffers = new CameraCommandBuffers("Rivulet Fluid Debug", CameraEvent.AfterForwardOpaque, Record);
+            }
             else
-                Debug.LogWarning("Rivulet: the Fluid Debug View draws in the Built-in RP only for now.", this);
+            {
+                // Scriptable pipelines: after each camera renders, like EndOfCameraSurface.
+                pipelineBuffer = new CommandBuffer { name = "Rivulet Fluid Debug (end of camera)" };
+                onEndCamera = OnEndCamera;
+                RenderPipelineManager.endCameraRendering += onEndCamera;
+            }
         }
 
         void OnDisable()
         {
             cameraBuffers?.Dispose();
             cameraBuffers = null;
+            if (pipelineBuffer != null)
+            {
+                RenderPipelineManager.endCameraRendering -= onEndCamera;
+                pipelineBuffer.Release();
+                pipelineBuffer = null;
+            }
             if (fluid != null)
             {
                 fluid.SolverCreated -= OnSolverCreated;
@@ -111,6 +127,17 @@ namespace Rivulet.Rendering
             lines?.Release();
             lines = null;
             lineCount = 0;
+        }
+
+        void OnEndCamera(ScriptableRenderContext context, Camera camera)
+        {
+            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
+                return;
+            pipelineBuffer.Clear();
+            pipelineBuffer.SetRenderTarget(BuiltinRenderTextureType.CameraTarget);
+            Record(camera, pipelineBuffer);
+            context.ExecuteCommandBuffer(pipelineBuffer);
+            context.Submit();
         }
 
         void Record(Camera camera, CommandBuffer cmd)

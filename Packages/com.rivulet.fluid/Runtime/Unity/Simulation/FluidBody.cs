@@ -119,6 +119,7 @@ namespace Rivulet.Simulation
         bool parametersDirty;
         bool rebuildRequested;
         int builtKey;
+        int failedKey;
         int pendingSteps;
         string problem;
 
@@ -199,7 +200,7 @@ namespace Rivulet.Simulation
 
         void Update()
         {
-            if (rebuildRequested || (solver != null && builtKey != StructuralKey()))
+            if (rebuildRequested || (solver != null && builtKey != StructuralKey()) || (solver == null && problem != null && failedKey != StructuralKey()))
             {
                 rebuildRequested = false;
                 Release();
@@ -228,6 +229,14 @@ namespace Rivulet.Simulation
             {
                 FluidScene scene = CreateScene();
                 device = new UnityGpuDevice(shaders);
+                var unsupported = GpuRequirements.Problems(device.Capabilities);
+                if (unsupported.Count > 0)
+                {
+                    // The device cannot run the kernels: say so once and stay off (no retry every frame).
+                    Fail(string.Join(" ", unsupported));
+                    enabled = false;
+                    return;
+                }
                 solver = new FluidSolver(device, scene);
                 renderParticles = device.CreateBuffer("Rivulet.RenderParticles", GpuBufferType.Structured, solver.ParticleCount, FluidParticle.Stride);
                 device.CopyBuffer(solver.Particles, renderParticles);
@@ -235,9 +244,16 @@ namespace Rivulet.Simulation
                 parametersDirty = false;
                 SolverCreated?.Invoke(this);
             }
-            catch (Exception e) when (e is FluidConfigurationException || e is GpuException || e is ArgumentException)
+            catch (GpuException e)
             {
                 Fail(e.Message);
+                enabled = false;
+            }
+            catch (Exception e) when (e is FluidConfigurationException || e is ArgumentException)
+            {
+                // A setting is wrong: rebuilt as soon as the settings change (see Update).
+                Fail(e.Message);
+                failedKey = StructuralKey();
             }
         }
 
