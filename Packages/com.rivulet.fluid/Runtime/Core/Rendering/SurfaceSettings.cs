@@ -57,28 +57,39 @@ namespace Rivulet.Core.Rendering
 
         public SurfaceSettings Clone() => (SurfaceSettings)MemberwiseClone();
 
-        /// <summary>Every problem with these values, each naming the setting and its allowed range; empty when valid.</summary>
+        /// <summary>
+        /// Every problem with these values, each naming the setting and its allowed range; empty when valid. The
+        /// renderer calls it every frame, so a valid set costs no allocation (messages are built only on failure).
+        /// </summary>
         public IReadOnlyList<string> Validate()
         {
-            var problems = new List<string>();
-            void Require(bool ok, string message)
-            {
-                if (!ok)
-                    problems.Add(message);
-            }
-            Require(Transparency >= 0f && Transparency <= 1f, $"Transparency must be within 0..1 (is {Transparency}).");
-            Require(ReferenceThickness > 0f && float.IsFinite(ReferenceThickness), $"ReferenceThickness must be a positive length in metres (is {ReferenceThickness}).");
-            Require(float.IsFinite(Refraction) && Refraction >= 0f, $"Refraction must be zero or positive (is {Refraction}).");
-            Require(SpriteScale >= 0.5f && SpriteScale <= 4f, $"SpriteScale must be within 0.5..4 particle radii (is {SpriteScale}).");
-            Require(EdgeThicknessRadii > 0f && float.IsFinite(EdgeThicknessRadii), $"EdgeThicknessRadii must be positive (is {EdgeThicknessRadii}).");
-            Require(ResolutionScale >= 0.125f && ResolutionScale <= 1f, $"ResolutionScale must be within 0.125..1 (is {ResolutionScale}).");
-            Require(SmoothingTaps >= 0 && SmoothingTaps <= SurfaceLimits.MaxSmoothingTaps, $"SmoothingTaps must be within 0..{SurfaceLimits.MaxSmoothingTaps} (is {SmoothingTaps}).");
-            Require(SmoothingSigma > 0f && float.IsFinite(SmoothingSigma), $"SmoothingSigma must be positive (is {SmoothingSigma}).");
-            Require(DepthFalloffRadii > 0f && float.IsFinite(DepthFalloffRadii), $"DepthFalloffRadii must be positive (is {DepthFalloffRadii}).");
-            Require(SmoothingIterations >= 0 && SmoothingIterations <= 4, $"SmoothingIterations must be within 0..4 (is {SmoothingIterations}).");
-            Require(Shininess >= 1f && float.IsFinite(Shininess), $"Shininess must be at least 1 (is {Shininess}).");
-            return problems;
+            List<string> problems = null;
+            if (!(Transparency >= 0f && Transparency <= 1f))
+                Add(ref problems, $"Transparency must be within 0..1 (is {Transparency}).");
+            if (!(ReferenceThickness > 0f && float.IsFinite(ReferenceThickness)))
+                Add(ref problems, $"ReferenceThickness must be a positive length in metres (is {ReferenceThickness}).");
+            if (!(float.IsFinite(Refraction) && Refraction >= 0f))
+                Add(ref problems, $"Refraction must be zero or positive (is {Refraction}).");
+            if (!(SpriteScale >= 0.5f && SpriteScale <= 4f))
+                Add(ref problems, $"SpriteScale must be within 0.5..4 particle radii (is {SpriteScale}).");
+            if (!(EdgeThicknessRadii > 0f && float.IsFinite(EdgeThicknessRadii)))
+                Add(ref problems, $"EdgeThicknessRadii must be positive (is {EdgeThicknessRadii}).");
+            if (!(ResolutionScale >= 0.125f && ResolutionScale <= 1f))
+                Add(ref problems, $"ResolutionScale must be within 0.125..1 (is {ResolutionScale}).");
+            if (SmoothingTaps < 0 || SmoothingTaps > SurfaceLimits.MaxSmoothingTaps)
+                Add(ref problems, $"SmoothingTaps must be within 0..{SurfaceLimits.MaxSmoothingTaps} (is {SmoothingTaps}).");
+            if (!(SmoothingSigma > 0f && float.IsFinite(SmoothingSigma)))
+                Add(ref problems, $"SmoothingSigma must be positive (is {SmoothingSigma}).");
+            if (!(DepthFalloffRadii > 0f && float.IsFinite(DepthFalloffRadii)))
+                Add(ref problems, $"DepthFalloffRadii must be positive (is {DepthFalloffRadii}).");
+            if (SmoothingIterations < 0 || SmoothingIterations > 4)
+                Add(ref problems, $"SmoothingIterations must be within 0..4 (is {SmoothingIterations}).");
+            if (!(Shininess >= 1f && float.IsFinite(Shininess)))
+                Add(ref problems, $"Shininess must be at least 1 (is {Shininess}).");
+            return (IReadOnlyList<string>)problems ?? Array.Empty<string>();
         }
+
+        static void Add(ref List<string> problems, string message) => (problems ??= new List<string>()).Add(message);
     }
 
     /// <summary>Hard limits of the surface passes.</summary>

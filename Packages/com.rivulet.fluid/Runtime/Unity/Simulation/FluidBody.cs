@@ -367,9 +367,9 @@ namespace Rivulet.Simulation
         int StructuralKey()
         {
             var hash = new HashCode();
-            hash.Add(quality);
+            hash.Add((int)quality);   // enums as ints: Mono boxes enums in EqualityComparer
             hash.Add(customParticleRadius);
-            hash.Add(volumeMode);
+            hash.Add((int)volumeMode);
             hash.Add(fluidOffset);
             hash.Add(fluidSize);
             hash.Add(particleCount);
