@@ -25,7 +25,8 @@ namespace Rivulet.Cli.Rendering
         readonly IGpuBuffer stableCopy;
         readonly FrameRenderer overlay;
         readonly SurfaceView view;
-        readonly float[] background;
+        readonly Matrix4x4 worldToView, projection;
+        readonly float[] background, backgroundDepth, sceneColour, sceneDepth;
         readonly byte[] rgb;
 
         public SurfaceFrameRenderer(VulkanGpuDevice gpu, int width, int height, Bounds container, Vector3 viewDirection, int particleCount)
@@ -33,8 +34,8 @@ namespace Rivulet.Cli.Rendering
             this.gpu = gpu;
             (Vector3 eye, Vector3 target) = FrameRenderer.Framing(container, viewDirection);
             float distance = Vector3.Distance(eye, target);
-            Matrix4x4 worldToView = HeadlessCamera.LookAt(eye, target, Vector3.UnitY);
-            Matrix4x4 projection = HeadlessCamera.Perspective(FrameRenderer.FieldOfView, width / (float)height, distance * 0.02f, distance * 6f);
+            worldToView = HeadlessCamera.LookAt(eye, target, Vector3.UnitY);
+            projection = HeadlessCamera.Perspective(FrameRenderer.FieldOfView, width / (float)height, distance * 0.02f, distance * 6f);
             view = HeadlessCamera.View(worldToView, projection, false, width, height);
             overlay = new FrameRenderer(width, height, container, viewDirection);
             rgb = new byte[width * height * 3];
@@ -43,9 +44,9 @@ namespace Rivulet.Cli.Rendering
                 surface = new HeadlessSurface(gpu, width, height, Math.Max(1, width / 2), Math.Max(1, height / 2));
                 recorder = new SurfaceRecorder(surface);
                 stableCopy = gpu.CreateBuffer("Rivulet.RenderParticles", GpuBufferType.Structured, particleCount, FluidParticle.Stride);
-                background = Background(width, height, eye, worldToView, projection, container.Min.Y, out float[] depth);
-                surface.Target(SurfaceTarget.SceneColor).Upload(background);
-                surface.Target(SurfaceTarget.SceneDepth).Upload(depth);
+                background = Background(width, height, eye, worldToView, projection, container.Min.Y, out backgroundDepth);
+                sceneColour = new float[background.Length];
+                sceneDepth = new float[backgroundDepth.Length];
             }
             catch
             {
@@ -60,18 +61,59 @@ namespace Rivulet.Cli.Rendering
 
         public SurfaceSettings Settings { get; } = new SurfaceSettings();
 
-        /// <summary>One RGB frame of the solver's current state.</summary>
-        public byte[] Render(FluidSolver solver, string caption)
+        /// <summary>One RGB frame of the solver's current state; obstacles drawn from their boundary particles.</summary>
+        public byte[] Render(FluidSolver solver, string caption, BoundaryParticle[] obstacleSamples, int obstacleCount)
         {
             gpu.CopyBuffer(solver.Particles, stableCopy);
             surface.SetParticles(stableCopy);
-            surface.Target(SurfaceTarget.CameraColor).Upload(background);
+            Array.Copy(background, sceneColour, background.Length);
+            Array.Copy(backgroundDepth, sceneDepth, backgroundDepth.Length);
+            for (int i = 0; i < obstacleCount; i++)
+                SplatObstacle(obstacleSamples[i].Position, solver.Parameters.ParticleRadius * 1.2f);
+            surface.Target(SurfaceTarget.SceneColor).Upload(sceneColour);
+            surface.Target(SurfaceTarget.SceneDepth).Upload(sceneDepth);
+            surface.Target(SurfaceTarget.CameraColor).Upload(sceneColour);
             recorder.Record(surface, view, Settings, solver.ParticleCount, solver.Parameters.ParticleRadius, LightDirection);
             float[] image = surface.Target(SurfaceTarget.CameraColor).ReadPixels();
             for (int p = 0, n = Width * Height; p < n; p++)
                 for (int c = 0; c < 3; c++)
                     rgb[p * 3 + c] = ToByte(image[p * 4 + c]);
             return overlay.Overlay(rgb, caption);
+        }
+
+        /// <summary>
+        /// An obstacle's boundary particle as a lit grey sphere in the scene behind the fluid, with its reversed-Z
+        /// depth, so the composite refracts obstacles and hides the fluid behind them.
+        /// </summary>
+        void SplatObstacle(Vector3 world, float radius)
+        {
+            Vector3 v = Vector3.Transform(world, worldToView);
+            if (-v.Z <= radius)
+                return;
+            Vector4 clip = Vector4.Transform(new Vector4(v, 1f), projection);
+            float px = (clip.X / clip.W * 0.5f + 0.5f) * Width, py = (clip.Y / clip.W * 0.5f + 0.5f) * Height;
+            float pr = radius * projection.M11 / -v.Z * 0.5f * Width;
+            int x0 = Math.Max(0, (int)(px - pr)), x1 = Math.Min(Width - 1, (int)(px + pr));
+            int y0 = Math.Max(0, (int)(py - pr)), y1 = Math.Min(Height - 1, (int)(py + pr));
+            Vector3 light = Vector3.Normalize(Vector3.TransformNormal(LightDirection, worldToView));
+            for (int y = y0; y <= y1; y++)
+                for (int x = x0; x <= x1; x++)
+                {
+                    float dx = (x + 0.5f - px) / pr, dy = -(y + 0.5f - py) / pr;
+                    float rr = dx * dx + dy * dy;
+                    if (rr >= 1f)
+                        continue;
+                    var n = new Vector3(dx, dy, MathF.Sqrt(1f - rr));
+                    float depth = HeadlessCamera.DeviceDepth(projection, v + n * radius);
+                    int p = y * Width + x;
+                    if (depth <= sceneDepth[p])
+                        continue;   // reversed Z: larger is nearer
+                    sceneDepth[p] = depth;
+                    float shade = 0.25f + 0.6f * Math.Max(0f, Vector3.Dot(n, light));
+                    sceneColour[p * 4] = 0.55f * shade;
+                    sceneColour[p * 4 + 1] = 0.45f * shade;
+                    sceneColour[p * 4 + 2] = 0.40f * shade;
+                }
         }
 
         /// <summary>Linear light to 8-bit sRGB (gamma 2.2).</summary>

@@ -180,19 +180,13 @@ namespace Rivulet.Cli.Run
                     $"{solver.SimulatedTime:F5},{solver.SubstepCount},{kinetic:E5},{meanError:E5},{maxError:E5},{stats.NeighbourOverflows},{stats.Escapes},{front}\n"));
 
                 string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}";
-                byte[] pixels;
-                if (surface != null)
-                {
-                    pixels = surface.Render(solver, caption);
-                }
-                else
-                {
-                    int obstacleCount = solver.Obstacles.SampleCount;
-                    if (obstacleCount > 0)
-                        solver.Boundary.GetData(boundary, 0, 0, solver.StaticBoundaryCount + obstacleCount);
-                    pixels = renderer.Render(state, solver.ParticleCount, boundary.Skip(solver.StaticBoundaryCount).ToArray(), obstacleCount,
-                        solver.Parameters.ParticleRadius, scene.SpeedScale, caption);
-                }
+                int obstacleCount = solver.Obstacles.SampleCount;
+                if (obstacleCount > 0)
+                    solver.Boundary.GetData(boundary, 0, 0, solver.StaticBoundaryCount + obstacleCount);
+                BoundaryParticle[] obstacles = boundary.Skip(solver.StaticBoundaryCount).ToArray();
+                byte[] pixels = surface != null
+                    ? surface.Render(solver, caption, obstacles, obstacleCount)
+                    : renderer.Render(state, solver.ParticleCount, obstacles, obstacleCount, solver.Parameters.ParticleRadius, scene.SpeedScale, caption);
                 PngWriter.Write(Path.Combine(folder, "frames", $"frame_{frame:D4}.png"), renderer.Width, renderer.Height, pixels);
                 while (nextSnapshot < snapshotTimes.Length && solver.SimulatedTime >= snapshotTimes[nextSnapshot] - 1e-9)
                 {

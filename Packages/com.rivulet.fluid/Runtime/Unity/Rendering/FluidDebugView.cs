@@ -99,8 +99,8 @@ namespace Rivulet.Rendering
                 fluid.SolverReleasing -= OnSolverReleasing;
             }
             OnSolverReleasing(fluid);
-            DestroyMaterial(fluidMaterial);
-            DestroyMaterial(boundaryMaterial);
+            UnityObjects.Release(fluidMaterial);
+            UnityObjects.Release(boundaryMaterial);
             fluidMaterial = boundaryMaterial = null;
         }
 
@@ -170,16 +170,6 @@ namespace Rivulet.Rendering
                 cmd.SetGlobalBuffer(LinesId, lines);
                 cmd.DrawProcedural(Matrix4x4.identity, fluidMaterial, LinesPass, MeshTopology.Lines, lineCount, 1, null);
             }
-        }
-
-        static void DestroyMaterial(Material material)
-        {
-            if (material == null)
-                return;
-            if (Application.isPlaying)
-                Destroy(material);
-            else
-                DestroyImmediate(material);
         }
     }
 }

@@ -65,10 +65,7 @@ namespace Rivulet.Rendering
             if (texture == null)
                 return;
             texture.Release();
-            if (Application.isPlaying)
-                UnityEngine.Object.Destroy(texture);
-            else
-                UnityEngine.Object.DestroyImmediate(texture);
+            UnityObjects.Release(texture);
             texture = null;
         }
     }

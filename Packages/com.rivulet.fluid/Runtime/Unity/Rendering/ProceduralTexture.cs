@@ -64,10 +64,7 @@ namespace Rivulet.Rendering
         {
             if (texture == null)
                 return;
-            if (Application.isPlaying)
-                Destroy(texture);
-            else
-                DestroyImmediate(texture);
+            UnityObjects.Release(texture);
             texture = null;
         }
     }

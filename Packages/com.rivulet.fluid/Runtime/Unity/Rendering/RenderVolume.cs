@@ -154,13 +154,7 @@ namespace Rivulet.Rendering
             positionFeed = null;
             if (!builtIn && PipelineHook != null && material != null)
                 PipelineHook.Unregister(this);
-            if (material != null)
-            {
-                if (Application.isPlaying)
-                    Destroy(material);
-                else
-                    DestroyImmediate(material);
-            }
+            UnityObjects.Release(material);
             material = null;
         }
 
