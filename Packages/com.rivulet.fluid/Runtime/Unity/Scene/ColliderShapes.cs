@@ -14,8 +14,7 @@ namespace Rivulet.Scene
         public static ObstacleDescription Describe(Collider collider, float friction, out string problem)
         {
             problem = null;
-            Vector3 scale = collider.transform.lossyScale;
-            Vector3 absScale = new Vector3(Mathf.Abs(scale.x), Mathf.Abs(scale.y), Mathf.Abs(scale.z));
+            Vector3 absScale = AbsoluteScale(collider.transform);
             switch (collider)
             {
                 case BoxCollider box:
@@ -38,6 +37,13 @@ namespace Rivulet.Scene
                     problem = $"Rivulet: collider '{collider.name}' ({collider.GetType().Name}) is not a box, sphere, capsule or mesh collider; the fluid ignores it.";
                     return null;
             }
+        }
+
+        /// <summary>The transform's world scale without mirroring (shapes are sized by magnitudes).</summary>
+        public static Vector3 AbsoluteScale(Transform t)
+        {
+            Vector3 s = t.lossyScale;
+            return new Vector3(Mathf.Abs(s.x), Mathf.Abs(s.y), Mathf.Abs(s.z));
         }
 
         /// <summary>

@@ -8,7 +8,8 @@ using UnityEngine;
 namespace Rivulet.Scene
 {
     /// <summary>
-    /// Makes the scene's Box, Sphere, Capsule and Mesh colliders on the chosen layers obstacles of the fluid:
+    /// Makes the scene's Box, Sphere, Capsule and Mesh colliders on the chosen layers (and listed meshes without
+    /// colliders) obstacles of the fluid:
     /// every frame, before the fluid steps, colliders overlapping the simulation box are found
     /// (Physics.OverlapBoxNonAlloc, no allocation), new ones are sampled into boundary particles once, moving
     /// ones get their pose and velocity (from their Rigidbody, or from how far they moved), and destroyed or
@@ -31,18 +32,24 @@ namespace Rivulet.Scene
         [Tooltip("Colliders to add even when they are not on the layers above (for example a mesh collider used as a container).")]
         [SerializeField] Collider[] alwaysInclude = new Collider[0];
 
+        [Tooltip("Meshes without a collider that the fluid collides with (MeshFilter.sharedMesh, Read/Write enabled).")]
+        [SerializeField] MeshFilter[] meshObstacles = new MeshFilter[0];
+
         static readonly ProfilerMarker UpdateMarker = new ProfilerMarker("Rivulet.FluidColliders.Update");
 
         readonly Collider[] overlaps = new Collider[OverlapCapacity];
         readonly List<Tracked> tracked = new List<Tracked>();
-        readonly HashSet<Collider> refused = new HashSet<Collider>();
+        readonly HashSet<Component> refused = new HashSet<Component>();
         FluidBody body;
         int frame;
         bool warnedOverflow;
 
-        /// <summary>A collider the fluid sees, with its obstacle slot.</summary>
+        /// <summary>A collider or mesh the fluid sees, with its obstacle slot.</summary>
         public struct Tracked
         {
+            /// <summary>The Collider, or the MeshFilter of a mesh obstacle without a collider.</summary>
+            public Component Source;
+            /// <summary>The collider, or null for a MeshFilter obstacle.</summary>
             public Collider Collider;
             public Rigidbody Body;
             public int Handle;
@@ -90,13 +97,18 @@ namespace Rivulet.Scene
                     Debug.LogWarning($"Rivulet: more than {OverlapCapacity} colliders overlap '{fluid.name}'; only the first {OverlapCapacity} are obstacles. Narrow the Fluid Colliders layers.", this);
                 }
                 for (int i = 0; i < found; i++)
-                    Visit(overlaps[i], frameTime);
+                    Visit(overlaps[i], overlaps[i], frameTime);
                 for (int i = 0; i < alwaysInclude.Length; i++)
                     if (alwaysInclude[i] != null)
-                        Visit(alwaysInclude[i], frameTime);
+                        Visit(alwaysInclude[i], alwaysInclude[i], frameTime);
+                for (int i = 0; i < meshObstacles.Length; i++)
+                    if (meshObstacles[i] != null && meshObstacles[i].gameObject.activeInHierarchy)
+                        Visit(meshObstacles[i], null, frameTime);
                 for (int i = tracked.Count - 1; i >= 0; i--)
                 {
-                    if (tracked[i].Collider != null && tracked[i].LastSeen == frame && tracked[i].Collider.enabled)
+                    Tracked entry = tracked[i];
+                    bool alive = entry.Source != null && entry.LastSeen == frame && (entry.Collider == null || entry.Collider.enabled);
+                    if (alive)
                         continue;
                     if (solver.Obstacles.IsUsed(tracked[i].Handle))
                         solver.RemoveObstacle(tracked[i].Handle);
@@ -106,68 +118,75 @@ namespace Rivulet.Scene
             }
         }
 
-        void Visit(Collider collider, float frameTime)
+        /// <param name="source">The collider, or a MeshFilter obstacle.</param>
+        /// <param name="collider">The same collider, or null for a MeshFilter.</param>
+        void Visit(Component source, Collider collider, float frameTime)
         {
-            if (collider.isTrigger || refused.Contains(collider))
+            if ((collider != null && collider.isTrigger) || refused.Contains(source))
                 return;
             var solver = body.Solver;
             for (int i = 0; i < tracked.Count; i++)
             {
-                if (tracked[i].Collider != collider)
+                if (tracked[i].Source != source)
                     continue;
                 Tracked entry = tracked[i];
                 if (entry.LastSeen != frame)
                 {
-                    solver.SetObstaclePose(entry.Handle, Pose(collider, entry, frameTime));
+                    solver.SetObstaclePose(entry.Handle, Pose(entry, frameTime));
                     entry.LastSeen = frame;
-                    entry.LastPosition = collider.transform.position;
-                    entry.LastRotation = collider.transform.rotation;
+                    entry.LastPosition = source.transform.position;
+                    entry.LastRotation = source.transform.rotation;
                     tracked[i] = entry;
                 }
                 return;
             }
             if (tracked.Count >= solver.Obstacles.Capacity)
             {
-                Refuse(collider, $"Rivulet: '{body.name}' already has {solver.Obstacles.Capacity} obstacles; '{collider.name}' is ignored. Raise Max Obstacles on the Fluid Body.");
+                Refuse(source, $"Rivulet: '{body.name}' already has {solver.Obstacles.Capacity} obstacles; '{source.name}' is ignored. Raise Max Obstacles on the Fluid Body.");
                 return;
             }
-            ObstacleDescription description = ColliderShapes.Describe(collider, friction, out string problem);
+            string problem;
+            ObstacleDescription description = collider != null
+                ? ColliderShapes.Describe(collider, friction, out problem)
+                : ColliderShapes.DescribeMesh(((MeshFilter)source).sharedMesh, ColliderShapes.AbsoluteScale(source.transform), friction, source.name, out problem);
             if (description == null)
             {
-                Refuse(collider, problem);
+                Refuse(source, problem);
                 return;
             }
             var added = new Tracked
             {
+                Source = source,
                 Collider = collider,
-                Body = collider.attachedRigidbody,
+                Body = collider != null ? collider.attachedRigidbody : null,
                 LastSeen = frame,
-                LastPosition = collider.transform.position,
-                LastRotation = collider.transform.rotation,
+                LastPosition = source.transform.position,
+                LastRotation = source.transform.rotation,
             };
             try
             {
-                added.Handle = solver.AddObstacle(description, Pose(collider, added, 0f));
+                added.Handle = solver.AddObstacle(description, Pose(added, 0f));
             }
             catch (InvalidOperationException e)
             {
-                Refuse(collider, "Rivulet: " + e.Message);
+                Refuse(source, "Rivulet: " + e.Message);
                 return;
             }
             tracked.Add(added);
             ObstaclesChanged?.Invoke(this);
         }
 
-        void Refuse(Collider collider, string message)
+        void Refuse(Component source, string message)
         {
-            refused.Add(collider);
-            Debug.LogWarning(message, collider);
+            refused.Add(source);
+            Debug.LogWarning(message, source);
         }
 
-        static ObstaclePose Pose(Collider collider, in Tracked entry, float frameTime)
+        static ObstaclePose Pose(in Tracked entry, float frameTime)
         {
-            Transform t = collider.transform;
-            Quaternion rotation = t.rotation * ColliderShapes.AxisRotation(collider);
+            Transform t = entry.Source.transform;
+            Collider collider = entry.Collider;
+            Quaternion rotation = collider != null ? t.rotation * ColliderShapes.AxisRotation(collider) : t.rotation;
             Vector3 linear = Vector3.zero, angular = Vector3.zero;
             Rigidbody rb = entry.Body;
             if (rb != null && !rb.isKinematic)
@@ -192,7 +211,7 @@ namespace Rivulet.Scene
             }
             return new ObstaclePose
             {
-                Position = ColliderShapes.WorldCentre(collider).ToCore(),
+                Position = (collider != null ? ColliderShapes.WorldCentre(collider) : t.position).ToCore(),
                 Rotation = rotation.ToCore(),
                 LinearVelocity = linear.ToCore(),
                 AngularVelocity = angular.ToCore(),
