@@ -1,4 +1,5 @@
 using Rivulet.Core.Setup;
+using Rivulet.Core.Solver;
 using Rivulet.Simulation;
 using UnityEditor;
 using UnityEngine;
@@ -13,6 +14,11 @@ namespace Rivulet.EditorTools
     [CustomEditor(typeof(FluidBody))]
     public sealed class FluidBodyEditor : Editor
     {
+        const double HealthInterval = 1.0;
+        double lastHealthRead;
+        SolverStatistics health;
+        bool hasHealth;
+
         public override void OnInspectorGUI()
         {
             var body = (FluidBody)target;
@@ -35,6 +41,7 @@ namespace Rivulet.EditorTools
                 EditorGUILayout.LabelField("Last frame", $"{body.LastStep.Substeps} substeps of {body.LastStep.TimeStep * 1000f:F2} ms");
                 if (body.LastStep.SubstepCapReached)
                     EditorGUILayout.HelpBox("The substep cap was reached: the fluid runs slower than real time. Raise Max Substeps Per Frame, lower the quality, or raise the particle radius.", MessageType.Warning);
+                DrawHealth(body);
             }
             else if (!Application.isPlaying)
             {
@@ -62,6 +69,28 @@ namespace Rivulet.EditorTools
             }
             if (Application.isPlaying)
                 Repaint();
+        }
+
+        /// <summary>
+        /// The solver's counters over the last second: reading them back stalls the GPU briefly, so it happens
+        /// only here, in the Editor, while this inspector is shown, at most once a second.
+        /// </summary>
+        void DrawHealth(FluidBody body)
+        {
+            double now = EditorApplication.timeSinceStartup;
+            if (now - lastHealthRead >= HealthInterval)
+            {
+                lastHealthRead = now;
+                health = body.Solver.ReadStatistics();
+                hasHealth = true;
+            }
+            if (!hasHealth)
+                return;
+            EditorGUILayout.LabelField("Last second", $"most neighbours {health.MaxNeighbours} / {body.Solver.NeighbourCapacity}, overflows {health.NeighbourOverflows}, escapes {health.Escapes}, NaN resets {health.Resets}");
+            if (health.NeighbourOverflows > 0)
+                EditorGUILayout.HelpBox($"{health.NeighbourOverflows} neighbour lists overflowed their capacity of {body.Solver.NeighbourCapacity} in the last second (densely sampled obstacles against walls, or strong compression): forces lose neighbours there. Lower the impact speeds, raise the quality, or keep obstacles off the walls.", MessageType.Warning);
+            if (health.Resets > 0)
+                EditorGUILayout.HelpBox($"{health.Resets} particles became NaN and were reset in the last second: the time step is too large for the forces. Lower the CFL number or the viscosity.", MessageType.Warning);
         }
 
         static int EstimatedParticles(FluidBody body)
