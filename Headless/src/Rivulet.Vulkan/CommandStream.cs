@@ -131,16 +131,21 @@ namespace Rivulet.Vulkan
         }
 
         /// <summary>Records one dispatch. <paramref name="buffers"/> holds the kernel's storage buffers in slot order.</summary>
-        public void RecordDispatch(VulkanKernel kernel, VkBuffer[] buffers, int uniformOffset, int groupsX, int groupsY, int groupsZ,
+        public void RecordDispatch(VulkanKernel kernel, VkBuffer[] buffers, VulkanRenderTarget[] images, int uniformOffset, int groupsX, int groupsY, int groupsZ,
             VkBuffer indirect, ulong indirectOffset, string marker)
         {
             // ReserveUniforms, always called just before, made room for this command in the batch.
             BeginCommand(kernel.Label, marker);
+            // Storage images: ordered after their last use (upload, draw, readback), in GENERAL layout; before the
+            // descriptor writes so the layout they record is the one the kernel sees.
+            for (int i = 0; i < images.Length; i++)
+                UseImage(images[i], ImageUse.Storage);
 
             DescriptorSet set = AllocateSet(kernel.SetLayout);
             int slots = kernel.Buffers.Length;
-            int writes = slots + (kernel.UniformBinding >= 0 ? 1 : 0);
+            int writes = slots + images.Length + (kernel.UniformBinding >= 0 ? 1 : 0);
             DescriptorBufferInfo* infos = stackalloc DescriptorBufferInfo[Math.Max(1, writes)];
+            DescriptorImageInfo* imageInfos = stackalloc DescriptorImageInfo[Math.Max(1, images.Length)];
             WriteDescriptorSet* write = stackalloc WriteDescriptorSet[Math.Max(1, writes)];
             for (int i = 0; i < slots; i++)
             {
@@ -155,17 +160,31 @@ namespace Rivulet.Vulkan
                     PBufferInfo = &infos[i],
                 };
             }
+            for (int i = 0; i < images.Length; i++)
+            {
+                imageInfos[i] = new DescriptorImageInfo(default, images[i].View, ImageLayout.General);
+                write[slots + i] = new WriteDescriptorSet
+                {
+                    SType = StructureType.WriteDescriptorSet,
+                    DstSet = set,
+                    DstBinding = (uint)kernel.Images[i].Info.Binding,
+                    DescriptorCount = 1,
+                    DescriptorType = DescriptorType.StorageImage,
+                    PImageInfo = &imageInfos[i],
+                };
+            }
             if (kernel.UniformBinding >= 0)
             {
-                infos[slots] = new DescriptorBufferInfo(ringBuffer, (ulong)uniformOffset, (ulong)kernel.UniformBlockSize);
-                write[slots] = new WriteDescriptorSet
+                int u = slots + images.Length;
+                infos[u] = new DescriptorBufferInfo(ringBuffer, (ulong)uniformOffset, (ulong)kernel.UniformBlockSize);
+                write[u] = new WriteDescriptorSet
                 {
                     SType = StructureType.WriteDescriptorSet,
                     DstSet = set,
                     DstBinding = (uint)kernel.UniformBinding,
                     DescriptorCount = 1,
                     DescriptorType = DescriptorType.UniformBuffer,
-                    PBufferInfo = &infos[slots],
+                    PBufferInfo = &infos[u],
                 };
             }
             vk.UpdateDescriptorSets(context.Device, (uint)writes, write, 0, null);
@@ -298,17 +317,19 @@ namespace Rivulet.Vulkan
 
         DescriptorPool CreateDescriptorPool()
         {
-            DescriptorPoolSize* sizes = stackalloc DescriptorPoolSize[4];
+            DescriptorPoolSize* sizes = stackalloc DescriptorPoolSize[5];
             sizes[0] = new DescriptorPoolSize(DescriptorType.StorageBuffer, SetsPerPool * 8);
             sizes[1] = new DescriptorPoolSize(DescriptorType.UniformBuffer, SetsPerPool);
             // Textures and samplers of vertex/fragment stages (separate Texture2D and SamplerState, as Unity's HLSL).
             sizes[2] = new DescriptorPoolSize(DescriptorType.SampledImage, SetsPerPool * 2);
             sizes[3] = new DescriptorPoolSize(DescriptorType.Sampler, SetsPerPool * 2);
+            // Storage images of compute kernels (RWTexture2D: the rendering kernels).
+            sizes[4] = new DescriptorPoolSize(DescriptorType.StorageImage, SetsPerPool);
             var info = new DescriptorPoolCreateInfo
             {
                 SType = StructureType.DescriptorPoolCreateInfo,
                 MaxSets = SetsPerPool,
-                PoolSizeCount = 4,
+                PoolSizeCount = 5,
                 PPoolSizes = sizes,
             };
             VkCheck.Ok(vk.CreateDescriptorPool(context.Device, &info, null, out DescriptorPool pool), "vkCreateDescriptorPool");

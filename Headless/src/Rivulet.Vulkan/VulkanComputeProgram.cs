@@ -71,6 +71,24 @@ namespace Rivulet.Vulkan
             state.Bound[nameId] = vulkanBuffer;
         }
 
+        /// <summary>
+        /// Binds a render target as the kernel's storage image <paramref name="nameId"/> (RWTexture2D), as Unity's
+        /// ComputeShader.SetTexture does. Host-only: the core's interface has no textures; this runs the package's
+        /// rendering kernels (PositionTexture) here.
+        /// </summary>
+        public void SetTexture(int kernel, int nameId, VulkanRenderTarget texture)
+        {
+            KernelState state = Kernel(kernel);
+            string name = device.NameOf(nameId);
+            if (texture == null || texture.IsDisposed)
+                throw new GpuException($"{Name}.{state.Name}: SetTexture(\"{name}\") needs a live render target.");
+            if (!state.Current.Images.Any(i => i.Id == nameId))
+                throw new GpuException($"{Name}.{state.Name} has no storage image named '{name}'. It uses: {(state.Current.Images.Length == 0 ? "none" : string.Join(", ", state.Current.Images.Select(i => i.Info.Name)))}.");
+            if (!texture.SupportsStorage)
+                throw new GpuException($"{Name}.{state.Name}: render target {texture} cannot be a storage image on this device (format {texture.Format}).");
+            state.Images[nameId] = texture;
+        }
+
         public void SetInt(int nameId, int value) => Set(nameId, UniformKind.Int, "SetInt", new Matrix4x4 { M11 = BitConverter.Int32BitsToSingle(value) });
 
         public void SetFloat(int nameId, float value) => Set(nameId, UniformKind.Float, "SetFloat", new Matrix4x4 { M11 = value });
@@ -127,6 +145,15 @@ namespace Rivulet.Vulkan
                 handles[i] = bound.Handle;
             }
 
+            VulkanRenderTarget[] images = state.ImageTargets(kernel);
+            for (int i = 0; i < kernel.Images.Length; i++)
+            {
+                VulkanKernel.ImageSlot slot = kernel.Images[i];
+                if (!state.Images.TryGetValue(slot.Id, out VulkanRenderTarget image) || image.IsDisposed)
+                    throw new GpuException($"{Name}.{state.Name} writes image '{slot.Info.Name}' but no live render target was bound to it; call SetTexture(kernel, \"{slot.Info.Name}\", ...) before Dispatch.");
+                images[i] = image;
+            }
+
             byte* block = device.Stream.ReserveUniforms(kernel.UniformBlockSize, out int offset);
             if (kernel.UniformBlockSize > 0)
                 new Span<byte>(block, kernel.UniformBlockSize).Clear();
@@ -136,7 +163,7 @@ namespace Rivulet.Vulkan
                     throw new GpuException($"{Name}.{state.Name} uses uniform '{slot.Info.Name}' ({slot.Info.Type}) but it was never set; call {UniformValue.SetterFor(slot.Kind)} before Dispatch.");
                 WriteUniform(block + slot.Info.Offset, slot, value);
             }
-            device.Stream.RecordDispatch(kernel, handles, offset, x, y, z, indirect, indirectOffset, device.CurrentMarker);
+            device.Stream.RecordDispatch(kernel, handles, images, offset, x, y, z, indirect, indirectOffset, device.CurrentMarker);
         }
 
         static void WriteUniform(byte* destination, VulkanKernel.UniformSlot slot, in UniformValue value) => UniformValue.Write(destination, slot, value);
@@ -198,6 +225,17 @@ namespace Rivulet.Vulkan
             public VulkanKernel Current { get; set; }
 
             public Dictionary<int, VulkanBuffer> Bound { get; } = new();
+
+            public Dictionary<int, VulkanRenderTarget> Images { get; } = new();
+
+            readonly Dictionary<VulkanKernel, VulkanRenderTarget[]> imageTargets = new();
+
+            public VulkanRenderTarget[] ImageTargets(VulkanKernel kernel)
+            {
+                if (!imageTargets.TryGetValue(kernel, out VulkanRenderTarget[] array))
+                    imageTargets[kernel] = array = new VulkanRenderTarget[kernel.Images.Length];
+                return array;
+            }
 
             public VkBuffer[] Handles(VulkanKernel kernel)
             {

@@ -29,8 +29,12 @@ namespace Rivulet.Vulkan
 
             if (reflection.StorageBuffers.Any(b => b.Set != 0) || (reflection.Globals != null && reflection.Globals.Set != 0))
                 throw new GpuException($"{Label}: resources outside descriptor set 0; compile with --amb.");
-            if (reflection.Textures.Count > 0 || reflection.Samplers.Count > 0)
-                throw new GpuException($"{Label}: textures in compute kernels are not supported by the Vulkan host yet.");
+            // Storage images (RWTexture2D) are supported; sampled textures in compute are not (the package has none).
+            if (reflection.Textures.Any(t => !IsStorageImage(t)) || reflection.Samplers.Count > 0)
+                throw new GpuException($"{Label}: sampled textures in compute kernels are not supported by the Vulkan host; only RWTexture2D storage images.");
+            if (reflection.Textures.Any(t => t.Set != 0))
+                throw new GpuException($"{Label}: resources outside descriptor set 0; compile with --amb.");
+            Images = reflection.Textures.Select(t => new ImageSlot(t, device.PropertyToId(t.Name))).ToArray();
 
             Buffers = reflection.StorageBuffers.Select(b => new BufferSlot(b, device.PropertyToId(b.Name))).ToArray();
             if (reflection.Globals != null)
@@ -61,10 +65,12 @@ namespace Rivulet.Vulkan
             }
             context.Objects.Created("VkShaderModule");
 
-            int bindingCount = Buffers.Length + (UniformBinding >= 0 ? 1 : 0);
+            int bindingCount = Buffers.Length + Images.Length + (UniformBinding >= 0 ? 1 : 0);
             var bindings = new DescriptorSetLayoutBinding[bindingCount];
             for (int i = 0; i < Buffers.Length; i++)
                 bindings[i] = new DescriptorSetLayoutBinding((uint)Buffers[i].Info.Binding, DescriptorType.StorageBuffer, 1, ShaderStageFlags.ComputeBit);
+            for (int i = 0; i < Images.Length; i++)
+                bindings[Buffers.Length + i] = new DescriptorSetLayoutBinding((uint)Images[i].Info.Binding, DescriptorType.StorageImage, 1, ShaderStageFlags.ComputeBit);
             if (UniformBinding >= 0)
                 bindings[^1] = new DescriptorSetLayoutBinding((uint)UniformBinding, DescriptorType.UniformBuffer, 1, ShaderStageFlags.ComputeBit);
             fixed (DescriptorSetLayoutBinding* b = bindings)
@@ -162,6 +168,24 @@ namespace Rivulet.Vulkan
                 context.Objects.Destroyed("VkShaderModule");
                 module = default;
             }
+        }
+
+        /// <summary>Storage images (RWTexture2D) the kernel writes, in binding order of the reflection.</summary>
+        internal ImageSlot[] Images { get; }
+
+        static bool IsStorageImage(ResourceInfo texture) => texture.Type.StartsWith("image", StringComparison.Ordinal);
+
+        internal sealed class ImageSlot
+        {
+            public ImageSlot(ResourceInfo info, int id)
+            {
+                Info = info;
+                Id = id;
+            }
+
+            public ResourceInfo Info { get; }
+
+            public int Id { get; }
         }
 
         internal sealed class BufferSlot

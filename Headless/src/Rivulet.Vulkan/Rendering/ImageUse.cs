@@ -17,6 +17,8 @@ namespace Rivulet.Vulkan
         ColourAttachment,
         DepthAttachment,
         Sampled,
+        /// <summary>Read and written by compute kernels as a storage image (RWTexture2D).</summary>
+        Storage,
     }
 
     static class ImageUses
@@ -28,6 +30,7 @@ namespace Rivulet.Vulkan
             ImageUse.ColourAttachment => ImageLayout.ColorAttachmentOptimal,
             ImageUse.DepthAttachment => ImageLayout.DepthStencilAttachmentOptimal,
             ImageUse.Sampled => ImageLayout.ShaderReadOnlyOptimal,
+            ImageUse.Storage => ImageLayout.General,
             _ => ImageLayout.Undefined,
         };
 
@@ -38,6 +41,7 @@ namespace Rivulet.Vulkan
             // Load/clear ops run in the early tests, stores and SV_Depth writes in the late tests.
             ImageUse.DepthAttachment => PipelineStageFlags.EarlyFragmentTestsBit | PipelineStageFlags.LateFragmentTestsBit,
             ImageUse.Sampled => PipelineStageFlags.VertexShaderBit | PipelineStageFlags.FragmentShaderBit,
+            ImageUse.Storage => PipelineStageFlags.ComputeShaderBit,
             _ => PipelineStageFlags.TopOfPipeBit,
         };
 
@@ -49,6 +53,7 @@ namespace Rivulet.Vulkan
             ImageUse.ColourAttachment => AccessFlags.ColorAttachmentReadBit | AccessFlags.ColorAttachmentWriteBit,
             ImageUse.DepthAttachment => AccessFlags.DepthStencilAttachmentReadBit | AccessFlags.DepthStencilAttachmentWriteBit,
             ImageUse.Sampled => AccessFlags.ShaderReadBit,
+            ImageUse.Storage => AccessFlags.ShaderReadBit | AccessFlags.ShaderWriteBit,
             _ => 0,
         };
 

@@ -16,6 +16,9 @@ namespace Rivulet.Vulkan
 
         /// <summary>The depth attachment (32-bit float); readable and sampleable as one channel.</summary>
         Depth32Float,
+
+        /// <summary>Four 32-bit float channels (particle positions written by a compute kernel: RWTexture2D&lt;float4&gt;).</summary>
+        R32G32B32A32Float,
     }
 
     /// <summary>What each <see cref="RenderTargetFormat"/> is in Vulkan and in host memory.</summary>
@@ -26,6 +29,7 @@ namespace Rivulet.Vulkan
             RenderTargetFormat.R32Float => Format.R32Sfloat,
             RenderTargetFormat.R16G16B16A16Float => Format.R16G16B16A16Sfloat,
             RenderTargetFormat.R8G8B8A8Unorm => Format.R8G8B8A8Unorm,
+            RenderTargetFormat.R32G32B32A32Float => Format.R32G32B32A32Sfloat,
             _ => Format.D32Sfloat,
         };
 
@@ -34,12 +38,17 @@ namespace Rivulet.Vulkan
         /// <summary>Floats per pixel in Upload / ReadPixels arrays.</summary>
         public static int Channels(this RenderTargetFormat format) => format switch
         {
-            RenderTargetFormat.R16G16B16A16Float or RenderTargetFormat.R8G8B8A8Unorm => 4,
+            RenderTargetFormat.R16G16B16A16Float or RenderTargetFormat.R8G8B8A8Unorm or RenderTargetFormat.R32G32B32A32Float => 4,
             _ => 1,
         };
 
         /// <summary>Bytes per pixel in the image (and in the staging buffer used to copy it); always a multiple of 4.</summary>
-        public static int BytesPerPixel(this RenderTargetFormat format) => format == RenderTargetFormat.R16G16B16A16Float ? 8 : 4;
+        public static int BytesPerPixel(this RenderTargetFormat format) => format switch
+        {
+            RenderTargetFormat.R16G16B16A16Float => 8,
+            RenderTargetFormat.R32G32B32A32Float => 16,
+            _ => 4,
+        };
 
         public static ImageAspectFlags Aspect(this RenderTargetFormat format) =>
             format.IsDepth() ? ImageAspectFlags.DepthBit : ImageAspectFlags.ColorBit;

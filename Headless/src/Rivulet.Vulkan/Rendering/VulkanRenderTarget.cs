@@ -40,6 +40,8 @@ namespace Rivulet.Vulkan
                 | (format.IsDepth() ? FormatFeatureFlags.DepthStencilAttachmentBit : FormatFeatureFlags.ColorAttachmentBit), "be an attachment, sampled and copied");
 
             Vk vk = context.Vk;
+            context.Vk.GetPhysicalDeviceFormatProperties(context.PhysicalDevice, format.VkFormat(), out FormatProperties properties);
+            SupportsStorage = !format.IsDepth() && (properties.OptimalTilingFeatures & FormatFeatureFlags.StorageImageBit) != 0;
             var info = new ImageCreateInfo
             {
                 SType = StructureType.ImageCreateInfo,
@@ -51,7 +53,8 @@ namespace Rivulet.Vulkan
                 Samples = SampleCountFlags.Count1Bit,
                 Tiling = ImageTiling.Optimal,
                 Usage = ImageUsageFlags.SampledBit | ImageUsageFlags.TransferSrcBit | ImageUsageFlags.TransferDstBit
-                        | (format.IsDepth() ? ImageUsageFlags.DepthStencilAttachmentBit : ImageUsageFlags.ColorAttachmentBit),
+                        | (format.IsDepth() ? ImageUsageFlags.DepthStencilAttachmentBit : ImageUsageFlags.ColorAttachmentBit)
+                        | (SupportsStorage ? ImageUsageFlags.StorageBit : 0),
                 SharingMode = SharingMode.Exclusive,
                 InitialLayout = ImageLayout.Undefined,
             };
@@ -104,6 +107,9 @@ namespace Rivulet.Vulkan
 
         /// <summary>The last use recorded on the GPU timeline; the next use waits for it with an image barrier.</summary>
         internal ImageUse LastUse { get; set; } = ImageUse.None;
+
+        /// <summary>Whether compute kernels can write it as a storage image (RWTexture2D).</summary>
+        public bool SupportsStorage { get; }
 
         internal int PixelFloats => Width * Height * Format.Channels();
 

@@ -106,22 +106,19 @@ namespace Rivulet.Tests.Rendering
         }
 
         [Test]
-        public void TheTextureFedVariantDrawsTheSameSpheres()
+        public void TheOpenGlesPathDrawsTheSameSpheres()
         {
-            // Positions exactly representable in half floats, so the 16-bit position texture holds them exactly.
-            const int size = 48;
-            var positions = new[] { new Vector3(0f, 0f, -2f), new Vector3(0.25f, 0.125f, -2.5f), new Vector3(-0.375f, -0.25f, -3f), new Vector3(0.5f, -0.5f, -4f), new Vector3(-0.5f, 0.375f, -2.25f) };
+            // The path for devices without vertex-stage storage buffers, end to end: PositionTexture.compute copies
+            // the particles into an RGBA32F texture, and the FLUID_POSITIONS_FROM_TEXTURE variant draws from it.
+            const int size = 48, width = 3;   // three texels per row: exercises the row-major addressing
+            var positions = new[]
+            {
+                new Vector3(0f, 0f, -2f), new Vector3(0.23f, 0.11f, -2.5f), new Vector3(-0.37f, -0.26f, -3.1f), new Vector3(0.51f, -0.48f, -4f),
+                new Vector3(-0.5f, 0.39f, -2.25f), new Vector3(0.05f, 0.45f, -3.6f), new Vector3(-0.2f, -0.55f, -2.8f),
+            };
+            int rows = (positions.Length + width - 1) / width;
             Matrix4x4 projection = HeadlessCamera.Perspective(0.9f, 1f, 0.1f, 10f);
             SurfaceView view = HeadlessCamera.View(Matrix4x4.Identity, projection, false, size, size);
-            const int width = 2;   // two texels per row: exercises the row-major addressing
-            float[] texels = new float[width * 3 * 4];
-            for (int i = 0; i < positions.Length; i++)
-            {
-                texels[i * 4] = positions[i].X;
-                texels[i * 4 + 1] = positions[i].Y;
-                texels[i * 4 + 2] = positions[i].Z;
-                texels[i * 4 + 3] = 1f;
-            }
 
             float[] Depth(HeadlessSurface surface)
             {
@@ -132,6 +129,22 @@ namespace Rivulet.Tests.Rendering
             }
 
             using IGpuBuffer particles = Particles(positions);
+            using VulkanRenderTarget texture = gpu.CreateRenderTarget("Positions", width, rows, RenderTargetFormat.R32G32B32A32Float);
+            var feed = (VulkanComputeProgram)gpu.LoadComputeProgram("PositionTexture");
+            int kernel = feed.FindKernel("WritePositions");
+            feed.SetBuffer(kernel, gpu.PropertyToId("_FluidParticles"), particles);
+            feed.SetTexture(kernel, gpu.PropertyToId("_FluidPositionTex"), texture);
+            feed.SetInt(gpu.PropertyToId("_ParticleCount"), positions.Length);
+            feed.SetInt(gpu.PropertyToId("_TextureWidth"), width);
+            feed.Dispatch(kernel, 1, 1, 1);
+            float[] texels = texture.ReadPixels();
+            for (int i = 0; i < positions.Length; i++)
+            {
+                Assert.That(new Vector3(texels[i * 4], texels[i * 4 + 1], texels[i * 4 + 2]), Is.EqualTo(positions[i]), $"texel of particle {i}");
+                Assert.That(texels[i * 4 + 3], Is.EqualTo(1f));
+            }
+            Assert.That(texels.Skip(positions.Length * 4).All(t => t == 0f), Is.True, "texels past the last particle untouched");
+
             float[] fromBuffer, fromTexture;
             using (var surface = new HeadlessSurface(gpu, size, size, size, size))
             {
@@ -139,13 +152,11 @@ namespace Rivulet.Tests.Rendering
                 fromBuffer = Depth(surface);
             }
             using (var surface = new HeadlessSurface(gpu, size, size, size, size, new[] { "FLUID_POSITIONS_FROM_TEXTURE" }))
-            using (VulkanRenderTarget texture = gpu.CreateRenderTarget("Positions", width, 3, RenderTargetFormat.R16G16B16A16Float))
             {
-                texture.Upload(texels);
                 surface.SetPositionTexture(texture, width);
                 fromTexture = Depth(surface);
             }
-            Assert.That(fromBuffer.Count(d => d > 0f), Is.GreaterThan(100), "the spheres cover the image");
+            Assert.That(fromBuffer.Count(d => d > 0f), Is.GreaterThan(200), "the spheres cover the image");
             Assert.That(fromTexture, Is.EqualTo(fromBuffer), "same depth image from the texture as from the buffer");
         }
 
