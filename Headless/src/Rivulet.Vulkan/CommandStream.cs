@@ -150,42 +150,18 @@ namespace Rivulet.Vulkan
             for (int i = 0; i < slots; i++)
             {
                 infos[i] = new DescriptorBufferInfo(buffers[i], 0, Vk.WholeSize);
-                write[i] = new WriteDescriptorSet
-                {
-                    SType = StructureType.WriteDescriptorSet,
-                    DstSet = set,
-                    DstBinding = (uint)kernel.Buffers[i].Info.Binding,
-                    DescriptorCount = 1,
-                    DescriptorType = DescriptorType.StorageBuffer,
-                    PBufferInfo = &infos[i],
-                };
+                write[i] = Write(set, kernel.Buffers[i].Info.Binding, DescriptorType.StorageBuffer, &infos[i], null);
             }
             for (int i = 0; i < images.Length; i++)
             {
-                imageInfos[i] = new DescriptorImageInfo(default, images[i].View, ImageLayout.General);
-                write[slots + i] = new WriteDescriptorSet
-                {
-                    SType = StructureType.WriteDescriptorSet,
-                    DstSet = set,
-                    DstBinding = (uint)kernel.Images[i].Info.Binding,
-                    DescriptorCount = 1,
-                    DescriptorType = DescriptorType.StorageImage,
-                    PImageInfo = &imageInfos[i],
-                };
+                imageInfos[i] = new DescriptorImageInfo(default, images[i].View, ImageUse.Storage.Layout());
+                write[slots + i] = Write(set, kernel.Images[i].Info.Binding, DescriptorType.StorageImage, null, &imageInfos[i]);
             }
             if (kernel.UniformBinding >= 0)
             {
                 int u = slots + images.Length;
                 infos[u] = new DescriptorBufferInfo(ringBuffer, (ulong)uniformOffset, (ulong)kernel.UniformBlockSize);
-                write[u] = new WriteDescriptorSet
-                {
-                    SType = StructureType.WriteDescriptorSet,
-                    DstSet = set,
-                    DstBinding = (uint)kernel.UniformBinding,
-                    DescriptorCount = 1,
-                    DescriptorType = DescriptorType.UniformBuffer,
-                    PBufferInfo = &infos[u],
-                };
+                write[u] = Write(set, kernel.UniformBinding, DescriptorType.UniformBuffer, &infos[u], null);
             }
             vk.UpdateDescriptorSets(context.Device, (uint)writes, write, 0, null);
 
