@@ -175,31 +175,9 @@ namespace Rivulet.Vulkan
 
         static bool IsStorageImage(ResourceInfo texture) => texture.Type.StartsWith("image", StringComparison.Ordinal);
 
-        internal sealed class ImageSlot
-        {
-            public ImageSlot(ResourceInfo info, int id)
-            {
-                Info = info;
-                Id = id;
-            }
+        internal sealed record ImageSlot(ResourceInfo Info, int Id);
 
-            public ResourceInfo Info { get; }
-
-            public int Id { get; }
-        }
-
-        internal sealed class BufferSlot
-        {
-            public BufferSlot(StorageBufferInfo info, int id)
-            {
-                Info = info;
-                Id = id;
-            }
-
-            public StorageBufferInfo Info { get; }
-
-            public int Id { get; }
-        }
+        internal sealed record BufferSlot(StorageBufferInfo Info, int Id);
 
         internal sealed class UniformSlot
         {

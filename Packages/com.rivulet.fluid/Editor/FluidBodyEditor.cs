@@ -1,4 +1,3 @@
-using Rivulet.Core.Setup;
 using Rivulet.Core.Solver;
 using Rivulet.Simulation;
 using UnityEditor;
@@ -45,12 +44,14 @@ namespace Rivulet.EditorTools
             }
             else if (!Application.isPlaying)
             {
-                long perParticleBytes = 800;   // measured by `rivulet bench`: ~790 bytes per particle with boundaries and lists
-                int estimate = EstimatedParticles(body);
+                long perParticleBytes = 800;   // measured by `rivulet bench`: 540-740 bytes per particle with boundaries and lists
+                int estimate = body.EstimatedParticleCount;
                 if (estimate > 0)
                     EditorGUILayout.LabelField("Estimated", $"{estimate:N0} particles, ~{estimate * perParticleBytes / (1024f * 1024f):F0} MB of GPU memory");
-                if ((long)estimate * 32 > SystemInfo.maxGraphicsBufferSize)
-                    EditorGUILayout.HelpBox($"About {estimate:N0} particles exceed this GPU's largest buffer ({SystemInfo.maxGraphicsBufferSize / (1024 * 1024)} MB); lower the quality or the fluid volume.", MessageType.Error);
+                // The largest buffer is the neighbour lists: (capacity + 1) uints per particle.
+                long largest = (long)estimate * (body.EstimatedNeighbourCapacity + 1) * sizeof(uint);
+                if (largest > SystemInfo.maxGraphicsBufferSize)
+                    EditorGUILayout.HelpBox($"About {estimate:N0} particles need a {largest / (1024 * 1024)} MB neighbour-list buffer; this GPU allows {SystemInfo.maxGraphicsBufferSize / (1024 * 1024)} MB per buffer. Lower the quality or the fluid volume.", MessageType.Error);
             }
 
             using (new EditorGUI.DisabledScope(!Application.isPlaying || body.Solver == null))
@@ -91,13 +92,6 @@ namespace Rivulet.EditorTools
                 EditorGUILayout.HelpBox($"{health.NeighbourOverflows} neighbour lists overflowed their capacity of {body.Solver.NeighbourCapacity} in the last second (densely sampled obstacles against walls, or strong compression): forces lose neighbours there. Lower the impact speeds, raise the quality, or keep obstacles off the walls.", MessageType.Warning);
             if (health.Resets > 0)
                 EditorGUILayout.HelpBox($"{health.Resets} particles became NaN and were reset in the last second: the time step is too large for the forces. Lower the CFL number or the viscosity.", MessageType.Warning);
-        }
-
-        static int EstimatedParticles(FluidBody body)
-        {
-            if (body.Quality == FluidQuality.Custom || body.Quality == FluidQuality.Auto)
-                return 0;
-            return QualityPresets.Get(body.Quality).ParticleBudget;
         }
     }
 }

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using System.Numerics;
 using Rivulet.Cli.Output;
 using Rivulet.Core.Geometry;
@@ -26,6 +27,7 @@ namespace Rivulet.Cli.Rendering
         readonly FrameRenderer overlay;
         readonly SurfaceView view;
         readonly Matrix4x4 worldToView, projection;
+        readonly Vector3 lightInView;
         readonly float[] background, backgroundDepth, sceneColour, sceneDepth;
         readonly byte[] rgb;
 
@@ -37,11 +39,13 @@ namespace Rivulet.Cli.Rendering
             worldToView = HeadlessCamera.LookAt(eye, target, Vector3.UnitY);
             projection = HeadlessCamera.Perspective(FrameRenderer.FieldOfView, width / (float)height, distance * 0.02f, distance * 6f);
             view = HeadlessCamera.View(worldToView, projection, false, width, height);
+            lightInView = view.DirectionToView(LightDirection);
             overlay = new FrameRenderer(width, height, container, viewDirection);
             rgb = new byte[width * height * 3];
             try
             {
-                surface = new HeadlessSurface(gpu, width, height, Math.Max(1, width / 2), Math.Max(1, height / 2));
+                Settings.ReducedSize(width, height, out int reducedWidth, out int reducedHeight);
+                surface = new HeadlessSurface(gpu, width, height, reducedWidth, reducedHeight);
                 recorder = new SurfaceRecorder(surface);
                 stableCopy = gpu.CreateBuffer("Rivulet.RenderParticles", GpuBufferType.Structured, particleCount, FluidParticle.Stride);
                 background = Background(width, height, eye, worldToView, projection, container.Min.Y, out backgroundDepth);
@@ -59,21 +63,23 @@ namespace Rivulet.Cli.Rendering
 
         public int Height => overlay.Height;
 
+        /// <summary>How the surface looks; ResolutionScale is read once, when the targets are made.</summary>
         public SurfaceSettings Settings { get; } = new SurfaceSettings();
 
         /// <summary>One RGB frame of the solver's current state; obstacles drawn from their boundary particles.</summary>
-        public byte[] Render(FluidSolver solver, string caption, BoundaryParticle[] obstacleSamples, int obstacleCount)
+        public byte[] Render(FluidSolver solver, string caption, IReadOnlyList<BoundaryParticle> obstacleSamples, int obstacleCount)
         {
+            float radius = solver.ParticleRadius;
             gpu.CopyBuffer(solver.Particles, stableCopy);
             surface.SetParticles(stableCopy);
             Array.Copy(background, sceneColour, background.Length);
             Array.Copy(backgroundDepth, sceneDepth, backgroundDepth.Length);
             for (int i = 0; i < obstacleCount; i++)
-                SplatObstacle(obstacleSamples[i].Position, solver.Parameters.ParticleRadius * 1.2f);
+                SplatObstacle(obstacleSamples[i].Position, radius * 1.2f);
             surface.Target(SurfaceTarget.SceneColor).Upload(sceneColour);
             surface.Target(SurfaceTarget.SceneDepth).Upload(sceneDepth);
             surface.Target(SurfaceTarget.CameraColor).Upload(sceneColour);
-            recorder.Record(surface, view, Settings, solver.ParticleCount, solver.Parameters.ParticleRadius, LightDirection);
+            recorder.Record(surface, view, Settings, solver.ParticleCount, radius, LightDirection);
             float[] image = surface.Target(SurfaceTarget.CameraColor).ReadPixels();
             for (int p = 0, n = Width * Height; p < n; p++)
                 for (int c = 0; c < 3; c++)
@@ -95,7 +101,6 @@ namespace Rivulet.Cli.Rendering
             float pr = radius * projection.M11 / -v.Z * 0.5f * Width;
             int x0 = Math.Max(0, (int)(px - pr)), x1 = Math.Min(Width - 1, (int)(px + pr));
             int y0 = Math.Max(0, (int)(py - pr)), y1 = Math.Min(Height - 1, (int)(py + pr));
-            Vector3 light = Vector3.Normalize(Vector3.TransformNormal(LightDirection, worldToView));
             for (int y = y0; y <= y1; y++)
                 for (int x = x0; x <= x1; x++)
                 {
@@ -109,7 +114,7 @@ namespace Rivulet.Cli.Rendering
                     if (depth <= sceneDepth[p])
                         continue;   // reversed Z: larger is nearer
                     sceneDepth[p] = depth;
-                    float shade = 0.25f + 0.6f * Math.Max(0f, Vector3.Dot(n, light));
+                    float shade = 0.25f + 0.6f * Math.Max(0f, Vector3.Dot(n, lightInView));
                     sceneColour[p * 4] = 0.55f * shade;
                     sceneColour[p * 4 + 1] = 0.45f * shade;
                     sceneColour[p * 4 + 2] = 0.40f * shade;

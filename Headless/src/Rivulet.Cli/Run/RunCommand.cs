@@ -136,8 +136,9 @@ namespace Rivulet.Cli.Run
             var boundary = new BoundaryParticle[solver.Boundary.Count];
             var series = new StringBuilder(SeriesColumns + "\n");
             float mass = solver.Parameters.ParticleMass, rest = solver.Parameters.RestDensity;
-            var renderer = new FrameRenderer(width, height, setup.Container, scene.ViewDirection);
+            FrameRenderer splats = surfaceFrames ? null : new FrameRenderer(width, height, setup.Container, scene.ViewDirection);
             using SurfaceFrameRenderer surface = surfaceFrames ? new SurfaceFrameRenderer(gpu, width, height, setup.Container, scene.ViewDirection, solver.ParticleCount) : null;
+            int frameWidth = surface?.Width ?? splats.Width, frameHeight = surface?.Height ?? splats.Height;
             int threshold = 0;
             var fronts = new List<(double T, double Z)>();
             float g = solver.Parameters.Gravity.Length();
@@ -181,13 +182,13 @@ namespace Rivulet.Cli.Run
 
                 string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}";
                 int obstacleCount = solver.Obstacles.SampleCount;
-                if (obstacleCount > 0)
-                    solver.Boundary.GetData(boundary, 0, 0, solver.StaticBoundaryCount + obstacleCount);
-                BoundaryParticle[] obstacles = boundary.Skip(solver.StaticBoundaryCount).ToArray();
+                if (obstacleCount > 0)   // the obstacles' samples only: the walls after them never move
+                    solver.Boundary.GetData(boundary, solver.StaticBoundaryCount, solver.StaticBoundaryCount, obstacleCount);
+                var obstacles = new ArraySegment<BoundaryParticle>(boundary, solver.StaticBoundaryCount, boundary.Length - solver.StaticBoundaryCount);
                 byte[] pixels = surface != null
                     ? surface.Render(solver, caption, obstacles, obstacleCount)
-                    : renderer.Render(state, solver.ParticleCount, obstacles, obstacleCount, solver.Parameters.ParticleRadius, scene.SpeedScale, caption);
-                PngWriter.Write(Path.Combine(folder, "frames", $"frame_{frame:D4}.png"), renderer.Width, renderer.Height, pixels);
+                    : splats.Render(state, solver.ParticleCount, obstacles, obstacleCount, solver.ParticleRadius, scene.SpeedScale, caption);
+                PngWriter.Write(Path.Combine(folder, "frames", $"frame_{frame:D4}.png"), frameWidth, frameHeight, pixels);
                 while (nextSnapshot < snapshotTimes.Length && solver.SimulatedTime >= snapshotTimes[nextSnapshot] - 1e-9)
                 {
                     WriteSnapshot(Path.Combine(folder, "snapshots", string.Create(CultureInfo.InvariantCulture, $"snapshot_t{solver.SimulatedTime:F3}.csv")), state, solver.ParticleCount);

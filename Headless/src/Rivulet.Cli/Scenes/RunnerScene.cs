@@ -73,7 +73,7 @@ namespace Rivulet.Cli.Scenes
         {
             float r = particles > 0 ? RadiusFor(particles, FluidSide * FluidSide * FluidSide) : radius;
             var parameters = new FluidParameters { ParticleRadius = r };
-            float rest = new SmoothingKernel(parameters.SupportRadius).RestSpacing(parameters.Spacing);
+            float rest = parameters.RestSpacing;
             var container = Bounds.FromMinMax(Vector3.Zero, new Vector3(Side, Side * 0.8f, Side));
             var fluid = Bounds.FromMinMax(new Vector3((Side - FluidSide) / 2, 0, (Side - FluidSide) / 2), new Vector3((Side + FluidSide) / 2, FluidSide, (Side + FluidSide) / 2));
             centre = fluid.Center - new Vector3(0, FluidSide * 0.2f, 0);
@@ -109,7 +109,7 @@ namespace Rivulet.Cli.Scenes
         {
             float r = particles > 0 ? RadiusFor(particles, Fluid.Volume) : radius;
             var parameters = new FluidParameters { ParticleRadius = r };
-            float rest = new SmoothingKernel(parameters.SupportRadius).RestSpacing(parameters.Spacing);
+            float rest = parameters.RestSpacing;
             var container = Bounds.FromMinMax(Vector3.Zero, new Vector3(1.6f, 0.6f, 0.5f));
             return new FluidScene { Parameters = parameters, Container = container, FluidPositions = ParticlesFromBounds.Fill(Fluid, rest), FluidHeight = Fluid.Size.Y, MaxObstacles = 4, MaxObstacleSamples = 60000 };
         }

@@ -32,9 +32,8 @@ DebugSphereOutput DebugSphereFragment(FluidSpriteVaryings input)
     float3 albedo = DebugSpeedColour(length(_FluidParticles[input.particle].velocity) / max(_FluidSpeedScale, 1e-4));
 #endif
     float lambert = saturate(dot(normal, _FluidLightDirection.xyz));
-    float4 clip = mul(_FluidViewToClip, float4(hit, 1.0));
     DebugSphereOutput output;
     output.colour = float4(albedo * (0.3 + 0.7 * lambert), 1.0);
-    output.depth = clip.z / clip.w;
+    output.depth = FluidDeviceDepth(hit);
     return output;
 }

@@ -83,6 +83,13 @@ FluidSpriteVaryings FluidSpriteVertex(uint vertexId : SV_VertexID)
     return output;
 }
 
+// Device depth (SV_Depth) of a view-space point, in the GPU projection's convention (reversed Z where Unity uses it).
+float FluidDeviceDepth(float3 viewPosition)
+{
+    float4 clip = mul(_FluidViewToClip, float4(viewPosition, 1.0));
+    return clip.z / clip.w;
+}
+
 // Ray-sphere intersection |o + t d - c|^2 = r^2 along the view ray through this fragment. Returns false
 // outside the silhouette; otherwise the near hit, its outward unit normal, and the chord length 2 sqrt(disc).
 bool FluidTraceSphere(FluidSpriteVaryings input, out float3 hit, out float3 normal, out float chord)

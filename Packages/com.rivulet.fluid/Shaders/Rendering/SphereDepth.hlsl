@@ -16,9 +16,8 @@ FluidDepthOutput SphereDepthFragment(FluidSpriteVaryings input)
     float chord;
     if (!FluidTraceSphere(input, hit, normal, chord))
         discard;
-    float4 clip = mul(_FluidViewToClip, float4(hit, 1.0));
     FluidDepthOutput output;
     output.eyeDepth = -hit.z;
-    output.depth = clip.z / clip.w;
+    output.depth = FluidDeviceDepth(hit);
     return output;
 }

@@ -10,7 +10,7 @@ namespace Rivulet.Core.Gpu
     public static class GpuRequirements
     {
         /// <summary>Threads per group of every kernel (RV_THREADS): the OpenGL ES 3.1 and Vulkan minimum.</summary>
-        public const int ThreadsPerGroup = 128;
+        public const int ThreadsPerGroup = DispatchSize.ThreadsPerGroup;
 
         /// <summary>
         /// Most storage buffers one kernel binds (forces, integration, neighbour lists, obstacles): exactly the 4

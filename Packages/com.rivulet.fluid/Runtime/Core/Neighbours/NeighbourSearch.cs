@@ -39,6 +39,8 @@ namespace Rivulet.Core.Neighbours
             capacityId = gpu.PropertyToId("_NeighbourCapacity");
             Lists = gpu.CreateBuffer("Rivulet.Neighbours", GpuBufferType.Structured, (int)slots, sizeof(uint));
             GridUniforms.Apply(program, gpu, layout);
+            // The distance test uses the support radius the grid's cells were sized for (cell = h).
+            program.SetFloat(gpu.PropertyToId("_SupportRadiusSq"), layout.SupportRadius * layout.SupportRadius);
             program.SetInt(capacityId, capacity);
             program.SetInt(slotsId, (int)slots);
         }
@@ -55,9 +57,6 @@ namespace Rivulet.Core.Neighbours
             int capacity = (int)Math.Ceiling(atRest * SafetyFactor / 8.0) * 8;
             return Math.Max(MinimumCapacity, capacity);
         }
-
-        /// <summary>Sets the SPH uniform h^2 the distance test uses (the rest of Sph.hlsl is unused here).</summary>
-        public void SetSupportRadius(IGpuDevice gpu, float h) => program.SetFloat(gpu.PropertyToId("_SupportRadiusSq"), h * h);
 
         public void Build(IGpuBuffer particles, int particleCount, IGpuBuffer boundary, int boundaryCount, IGpuBuffer cellTable)
         {

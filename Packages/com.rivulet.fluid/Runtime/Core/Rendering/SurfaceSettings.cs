@@ -57,6 +57,13 @@ namespace Rivulet.Core.Rendering
 
         public SurfaceSettings Clone() => (SurfaceSettings)MemberwiseClone();
 
+        /// <summary>The size of the depth, thickness and normal targets for a camera target of <paramref name="width"/> x <paramref name="height"/>.</summary>
+        public void ReducedSize(int width, int height, out int reducedWidth, out int reducedHeight)
+        {
+            reducedWidth = Math.Max(1, (int)MathF.Round(width * ResolutionScale));
+            reducedHeight = Math.Max(1, (int)MathF.Round(height * ResolutionScale));
+        }
+
         /// <summary>
         /// Every problem with these values, each naming the setting and its allowed range; empty when valid. The
         /// renderer calls it every frame, so a valid set costs no allocation (messages are built only on failure).

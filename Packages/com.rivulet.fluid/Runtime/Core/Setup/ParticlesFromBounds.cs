@@ -57,7 +57,8 @@ namespace Rivulet.Core.Setup
             return (simulation, fluid);
         }
 
-        static bool InsideAny(Vector3 p, IReadOnlyList<Bounds> boxes)
+        /// <summary>Whether <paramref name="p"/> lies in any of <paramref name="boxes"/>.</summary>
+        internal static bool InsideAny(Vector3 p, IReadOnlyList<Bounds> boxes)
         {
             foreach (Bounds box in boxes)
                 if (box.Contains(p))

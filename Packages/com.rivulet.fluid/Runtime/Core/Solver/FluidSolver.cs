@@ -44,6 +44,7 @@ namespace Rivulet.Core.Solver
         readonly float pressureCorrection;
         bool warnedTimeStep, warnedCap;
         bool impulsePending, wavePending;
+        bool samplesRemoved;   // every obstacle was removed since the last substep: clear the dynamic boundary set
         Vector4 impulseCenter;
         float impulseSpeed;
         Bounds waveRegion;
@@ -56,9 +57,13 @@ namespace Rivulet.Core.Solver
             if (scene == null)
                 throw new ArgumentNullException(nameof(scene));
             warning = scene.Warning;
+            // A device that cannot run the kernels is not a settings problem: GpuException, so callers stop
+            // instead of waiting for a settings change.
+            var unsupported = GpuRequirements.Problems(gpu.Capabilities);
+            if (unsupported.Count > 0)
+                throw new GpuException(string.Join(" ", unsupported));
             var problems = new List<string>(scene.Parameters?.Validate() ?? new[] { "Parameters are missing." });
             ValidateScene(scene, problems);
-            problems.AddRange(GpuRequirements.Problems(gpu.Capabilities));
             if (problems.Count > 0)
                 throw new FluidConfigurationException(problems);
 
@@ -109,7 +114,6 @@ namespace Rivulet.Core.Solver
                 statistics = Own(gpu.CreateBuffer("Rivulet.Statistics", GpuBufferType.Structured, SolverStatistics.Slots, sizeof(uint)));
                 grid = Own(new GridHash(gpu, layout, ParticleCount, Math.Max(StaticBoundaryCount, MaxObstacleSamples)));
                 neighbours = Own(new NeighbourSearch(gpu, layout, ParticleCount, NeighbourCapacity));
-                neighbours.SetSupportRadius(gpu, kernel.H);
                 obstacles = new ObstacleSet(Math.Max(0, scene.MaxObstacles), MaxObstacleSamples, parameters.Spacing, kernel, parameters.RestDensity);
 
                 density = gpu.LoadComputeProgram("Density");
@@ -175,8 +179,11 @@ namespace Rivulet.Core.Solver
         /// <summary>The CFL, viscous and body-force limit on the substep, for the current parameters.</summary>
         public float TimeStepLimit => Solver.TimeStepLimit.Compute(parameters, speedOfSound, SpeedLimit, viscousCorrection);
 
-        /// <summary>A copy of the parameters in use.</summary>
+        /// <summary>A copy of the parameters in use (allocates: for setup and tools, not for every frame).</summary>
         public FluidParameters Parameters => parameters.Clone();
+
+        /// <summary>The particle radius r (fixed for the solver's life), without copying the parameters: renderers read it every frame.</summary>
+        public float ParticleRadius => parameters.ParticleRadius;
 
         /// <summary>The current particle state, in cell order (render from a copy: it is rewritten every substep).</summary>
         public IGpuBuffer Particles => current;
@@ -286,6 +293,13 @@ namespace Rivulet.Core.Solver
                 obstaclesProgram.SetBuffer(placeKernel, ids.BoundarySource, boundarySource);
                 obstaclesProgram.Dispatch(placeKernel, DispatchSize.GroupsFor(dynamicCount, DispatchSize.ThreadsPerGroup), 1, 1);
                 grid.SortBoundary(boundarySource, dynamicCount, boundary, StaticBoundaryCount, GridHash.DynamicBoundarySet);
+            }
+            else if (samplesRemoved)
+            {
+                // The last obstacle went: SortBoundary with no samples clears the dynamic set's ranges, which would
+                // otherwise still point at the removed samples.
+                grid.SortBoundary(boundarySource, 0, boundary, StaticBoundaryCount, GridHash.DynamicBoundarySet);
+                samplesRemoved = false;
             }
             gpu.EndMarker(obstaclesMarker);
 
@@ -478,18 +492,17 @@ namespace Rivulet.Core.Solver
 
             float boundaryFriction = 1f - parameters.WallSlip;
             float viscosityCoefficient = 10f * viscousCorrection * parameters.Viscosity;
-            forces.SetFloat(ids.Viscosity, viscosityCoefficient);
-            forces.SetFloat(ids.ArtificialViscosity, parameters.ArtificialViscosity);
-            forces.SetFloat(ids.SpeedOfSound, c);
+            // The boundary pair term (BoundaryForces.hlsl) runs in both programs with the same constants.
+            foreach (IComputeProgram program in new[] { forces, obstaclesProgram })
+            {
+                program.SetFloat(ids.Viscosity, viscosityCoefficient);
+                program.SetFloat(ids.ArtificialViscosity, parameters.ArtificialViscosity);
+                program.SetFloat(ids.SpeedOfSound, c);
+                program.SetFloat(ids.BoundaryFriction, boundaryFriction);
+                program.SetFloat(ids.PressureGradientScale, pressureCorrection);
+            }
             forces.SetFloat(ids.SurfaceTension, parameters.SurfaceTension);
-            forces.SetFloat(ids.BoundaryFriction, boundaryFriction);
-            forces.SetFloat(ids.PressureGradientScale, pressureCorrection);
-            obstaclesProgram.SetFloat(ids.PressureGradientScale, pressureCorrection);
             forces.SetVector(ids.BodyAcceleration, new Vector4(parameters.Gravity + parameters.ExternalAcceleration, 0f));
-            obstaclesProgram.SetFloat(ids.Viscosity, viscosityCoefficient);
-            obstaclesProgram.SetFloat(ids.ArtificialViscosity, parameters.ArtificialViscosity);
-            obstaclesProgram.SetFloat(ids.SpeedOfSound, c);
-            obstaclesProgram.SetFloat(ids.BoundaryFriction, 1f);
             obstaclesProgram.SetInt(ids.DynamicOffset, StaticBoundaryCount);
             obstaclesProgram.SetInt(ids.BoundaryCount, StaticBoundaryCount);
             obstaclesProgram.SetInt(ids.SampleCount, 0);
@@ -515,6 +528,8 @@ namespace Rivulet.Core.Solver
 
         void UploadObstacles()
         {
+            if (obstacles.SamplesDirty && obstacles.SampleCount == 0)
+                samplesRemoved = true;
             if (obstacles.SamplesDirty && obstacles.SampleCount > 0)
                 obstacleSamples.SetData(obstacles.PackedSamples, 0, 0, obstacles.SampleCount);
             if (obstacles.RecordsDirty && obstacles.ActiveCount > 0)
@@ -620,7 +635,11 @@ namespace Rivulet.Core.Solver
             return max >= min ? max - min + spacing : spacing;
         }
 
-        static float ResolveSpeedOfSound(FluidParameters parameters, float fluidHeight)
+        /// <summary>
+        /// The speed of sound c the solver uses: the set value, or the automatic 10 sqrt(2 |g + a| H) for a fluid of
+        /// height H (scenes that layer a fluid at rest use it to start in equilibrium).
+        /// </summary>
+        public static float ResolveSpeedOfSound(FluidParameters parameters, float fluidHeight)
         {
             if (parameters.SpeedOfSound > 0f)
                 return parameters.SpeedOfSound;

@@ -83,6 +83,9 @@ namespace Rivulet.Core.Sph
 
         public float SupportRadius => SupportScale * ParticleRadius;
 
+        /// <summary>The lattice spacing at which the kernel sums to rho0 (SmoothingKernel.RestSpacing): where to place a fluid at rest.</summary>
+        public float RestSpacing => new SmoothingKernel(SupportRadius).RestSpacing(Spacing);
+
         public float ParticleMass => RestDensity * Spacing * Spacing * Spacing;
 
         public FluidParameters Clone() => (FluidParameters)MemberwiseClone();

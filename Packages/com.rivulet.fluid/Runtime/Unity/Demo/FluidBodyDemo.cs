@@ -13,7 +13,7 @@ namespace Rivulet.Demo
     [AddComponentMenu("Rivulet/Demo/Fluid Body Demo")]
     public sealed class FluidBodyDemo : MonoBehaviour
     {
-        static readonly string[] QualityNames = { "Auto", "Low", "Medium", "High" };
+        static readonly string[] QualityLabels = { "Quality: Auto", "Quality: Low", "Quality: Medium", "Quality: High" };
 
         [SerializeField] FluidBody fluid = null;
         [SerializeField] FluidExplosion explosion = null;
@@ -42,9 +42,9 @@ namespace Rivulet.Demo
             if (debugView != null && GUI.Button(new Rect(x, y, w, h), debugView.enabled ? "Debug: on" : "Debug: off"))
                 debugView.enabled = !debugView.enabled;
             y += h + 6f * scale;
-            int current = Mathf.Clamp((int)fluid.Quality, 0, QualityNames.Length - 1);
-            if (GUI.Button(new Rect(x, y, w, h), "Quality: " + QualityNames[current]))
-                fluid.SetQuality((FluidQuality)((current + 1) % QualityNames.Length));
+            int current = Mathf.Clamp((int)fluid.Quality, 0, QualityLabels.Length - 1);
+            if (GUI.Button(new Rect(x, y, w, h), QualityLabels[current]))
+                fluid.SetQuality((FluidQuality)((current + 1) % QualityLabels.Length));
         }
     }
 }

@@ -30,7 +30,7 @@ namespace Rivulet.Gpu
                 SystemInfo.graphicsDeviceName,
                 SystemInfo.supportsComputeShaders,
                 SystemInfo.maxComputeWorkGroupSize,
-                65535,
+                DispatchSize.MaxGroups,
                 SystemInfo.maxComputeBufferInputsCompute,
                 SystemInfo.maxComputeBufferInputsVertex,
                 SystemInfo.maxGraphicsBufferSize,

@@ -16,8 +16,7 @@ namespace Rivulet.Rendering
     public sealed class EndOfCameraSurface : RenderVolume.IPipelineHook
     {
         readonly List<RenderVolume> volumes = new List<RenderVolume>();
-        CommandBuffer cmd;
-        bool subscribed;
+        EndOfCameraCommands commands;
 
         public bool Handles(RenderPipelineAsset pipeline) => pipeline != null;
 
@@ -25,35 +24,25 @@ namespace Rivulet.Rendering
         {
             if (!volumes.Contains(volume))
                 volumes.Add(volume);
-            if (subscribed)
-                return;
-            cmd = new CommandBuffer { name = "Rivulet Fluid Surface (end of camera)" };
-            RenderPipelineManager.endCameraRendering += OnEndCamera;
-            subscribed = true;
+            if (commands == null)
+                commands = new EndOfCameraCommands("Rivulet Fluid Surface (end of camera)", Record);
         }
 
         public void Unregister(RenderVolume volume)
         {
             volumes.Remove(volume);
-            if (volumes.Count > 0 || !subscribed)
+            if (volumes.Count > 0 || commands == null)
                 return;
-            RenderPipelineManager.endCameraRendering -= OnEndCamera;
-            subscribed = false;
-            cmd.Release();
-            cmd = null;
+            commands.Dispose();
+            commands = null;
         }
 
-        void OnEndCamera(ScriptableRenderContext context, Camera camera)
+        void Record(Camera camera, CommandBuffer cmd)
         {
-            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
-                return;
-            cmd.Clear();
             // No scene depth here: a 1x1 texture at the far plane in this device's depth convention.
             Texture far = SystemInfo.usesReversedZBuffer ? Texture2D.blackTexture : Texture2D.whiteTexture;
             foreach (RenderVolume volume in volumes)
                 volume.RecordOnCamera(camera, cmd, new RenderTargetIdentifier(far), camera.targetTexture != null);   // after URP's final blit: the back buffer unless the camera has a target texture
-            context.ExecuteCommandBuffer(cmd);
-            context.Submit();
         }
     }
 }

@@ -49,8 +49,7 @@ namespace Rivulet.Rendering
 
         readonly List<DebugLineVertex> lineVertices = new List<DebugLineVertex>();
         CameraCommandBuffers cameraBuffers;
-        CommandBuffer pipelineBuffer;
-        System.Action<ScriptableRenderContext, Camera> onEndCamera;
+        EndOfCameraCommands pipelineCommands;
         Material fluidMaterial, boundaryMaterial;
         GraphicsBuffer lines;
         int lineCount;
@@ -77,9 +76,7 @@ namespace Rivulet.Rendering
             else
             {
                 // Scriptable pipelines: after each camera renders, like EndOfCameraSurface.
-                pipelineBuffer = new CommandBuffer { name = "Rivulet Fluid Debug (end of camera)" };
-                onEndCamera = OnEndCamera;
-                RenderPipelineManager.endCameraRendering += onEndCamera;
+                pipelineCommands = new EndOfCameraCommands("Rivulet Fluid Debug (end of camera)", RecordAfterCamera);
             }
         }
 
@@ -87,12 +84,8 @@ namespace Rivulet.Rendering
         {
             cameraBuffers?.Dispose();
             cameraBuffers = null;
-            if (pipelineBuffer != null)
-            {
-                RenderPipelineManager.endCameraRendering -= onEndCamera;
-                pipelineBuffer.Release();
-                pipelineBuffer = null;
-            }
+            pipelineCommands?.Dispose();
+            pipelineCommands = null;
             if (fluid != null)
             {
                 fluid.SolverCreated -= OnSolverCreated;
@@ -129,15 +122,10 @@ namespace Rivulet.Rendering
             lineCount = 0;
         }
 
-        void OnEndCamera(ScriptableRenderContext context, Camera camera)
+        void RecordAfterCamera(Camera camera, CommandBuffer cmd)
         {
-            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
-                return;
-            pipelineBuffer.Clear();
-            pipelineBuffer.SetRenderTarget(BuiltinRenderTextureType.CameraTarget);
-            Record(camera, pipelineBuffer);
-            context.ExecuteCommandBuffer(pipelineBuffer);
-            context.Submit();
+            cmd.SetRenderTarget(BuiltinRenderTextureType.CameraTarget);
+            Record(camera, cmd);
         }
 
         void Record(Camera camera, CommandBuffer cmd)
@@ -148,7 +136,7 @@ namespace Rivulet.Rendering
             cmd.SetGlobalMatrix(WorldToViewId, camera.worldToCameraMatrix);
             cmd.SetGlobalMatrix(ViewToClipId, GL.GetGPUProjectionMatrix(camera.projectionMatrix, true));
             cmd.SetGlobalFloat(OrthographicId, camera.orthographic ? 1f : 0f);
-            cmd.SetGlobalFloat(SpriteRadiusId, solver.Parameters.ParticleRadius);
+            cmd.SetGlobalFloat(SpriteRadiusId, solver.ParticleRadius);
             cmd.SetGlobalFloat(SpeedScaleId, speedScale);
             Vector3 light = mainLight != null ? -mainLight.transform.forward : Vector3.up;
             cmd.SetGlobalVector(LightId, camera.worldToCameraMatrix.MultiplyVector(light).normalized);

@@ -1,4 +1,5 @@
 using System;
+using Rivulet.Core.Gpu;
 using UnityEngine;
 using UnityEngine.Rendering;
 
@@ -55,7 +56,7 @@ namespace Rivulet.Rendering
             cmd.SetComputeTextureParam(shader, kernel, TextureId, texture);
             cmd.SetComputeIntParam(shader, CountId, count);
             cmd.SetComputeIntParam(shader, WidthId, width);
-            cmd.DispatchCompute(shader, kernel, (count + 127) / 128, 1, 1);
+            cmd.DispatchCompute(shader, kernel, DispatchSize.GroupsFor(count, DispatchSize.ThreadsPerGroup), 1, 1);
             cmd.SetGlobalTexture(TextureId, texture);
             cmd.SetGlobalFloat(TextureWidthId, width);
         }

@@ -224,8 +224,7 @@ namespace Rivulet.Rendering
             using (RecordMarker.Auto())
             {
                 UpdateSettings(hasSceneColor);
-                int width = Mathf.Max(1, Mathf.RoundToInt(camera.pixelWidth * resolutionScale));
-                int height = Mathf.Max(1, Mathf.RoundToInt(camera.pixelHeight * resolutionScale));
+                settings.ReducedSize(camera.pixelWidth, camera.pixelHeight, out int width, out int height);
                 bool startsAtTop = SystemInfo.graphicsUVStartsAtTop;
                 var view = new SurfaceView(
                     camera.worldToCameraMatrix.ToCore(),

@@ -1,5 +1,6 @@
 using System;
 using Rivulet.Core.Gpu;
+using Rivulet.Core.Neighbours;
 using Rivulet.Core.Setup;
 using Rivulet.Core.Solver;
 using Rivulet.Core.Sph;
@@ -143,7 +144,7 @@ namespace Rivulet.Simulation
 
         public int ParticleCount => solver?.ParticleCount ?? 0;
 
-        public float ParticleRadius => solver?.Parameters.ParticleRadius ?? ResolveRadius();
+        public float ParticleRadius => solver?.ParticleRadius ?? ResolveRadius();
 
         public FluidBoundary Boundary => boundary;
 
@@ -162,6 +163,28 @@ namespace Rivulet.Simulation
         public bool Paused { get; set; }
 
         public FluidQuality Quality => quality;
+
+        /// <summary>Particles the current settings would make (the lattice over the initial fluid box, or the count asked for).</summary>
+        public int EstimatedParticleCount
+        {
+            get
+            {
+                if (volumeMode == VolumeMode.ParticleCount)
+                    return particleCount;
+                float rest = new FluidParameters { ParticleRadius = ResolveRadius() }.RestSpacing;
+                return ParticlesFromBounds.CountAlong(fluidSize.x, rest) * ParticlesFromBounds.CountAlong(fluidSize.y, rest) * ParticlesFromBounds.CountAlong(fluidSize.z, rest);
+            }
+        }
+
+        /// <summary>The neighbour-list capacity the solver would use for the current resolution (the core's rule).</summary>
+        public int EstimatedNeighbourCapacity
+        {
+            get
+            {
+                var parameters = new FluidParameters { ParticleRadius = ResolveRadius() };
+                return NeighbourSearch.CapacityFor(parameters.SupportRadius, parameters.Spacing);
+            }
+        }
 
         /// <summary>Advances exactly one frame while paused (the inspector's Step button).</summary>
         public void StepOnce() => pendingSteps++;
@@ -229,14 +252,6 @@ namespace Rivulet.Simulation
             {
                 FluidScene scene = CreateScene();
                 device = new UnityGpuDevice(shaders);
-                var unsupported = GpuRequirements.Problems(device.Capabilities);
-                if (unsupported.Count > 0)
-                {
-                    // The device cannot run the kernels: say so once and stay off (no retry every frame).
-                    Fail(string.Join(" ", unsupported));
-                    enabled = false;
-                    return;
-                }
                 solver = new FluidSolver(device, scene);
                 renderParticles = device.CreateBuffer("Rivulet.RenderParticles", GpuBufferType.Structured, solver.ParticleCount, FluidParticle.Stride);
                 device.CopyBuffer(solver.Particles, renderParticles);
@@ -246,6 +261,7 @@ namespace Rivulet.Simulation
             }
             catch (GpuException e)
             {
+                // The device cannot run the kernels (or a shader failed): say so once and stay off.
                 Fail(e.Message);
                 enabled = false;
             }
@@ -284,7 +300,7 @@ namespace Rivulet.Simulation
                 throw new FluidConfigurationException(new[] { boundaryProblem });
 
             FluidParameters parameters = LiveParameters(ResolveRadius());
-            float rest = new SmoothingKernel(parameters.SupportRadius).RestSpacing(parameters.Spacing);
+            float rest = parameters.RestSpacing;
             CoreBounds container, fluid;
             if (volumeMode == VolumeMode.ParticleCount)
             {
@@ -355,7 +371,7 @@ namespace Rivulet.Simulation
             parametersDirty = false;
             try
             {
-                solver.SetParameters(LiveParameters(solver.Parameters.ParticleRadius));
+                solver.SetParameters(LiveParameters(solver.ParticleRadius));
             }
             catch (FluidConfigurationException e)
             {

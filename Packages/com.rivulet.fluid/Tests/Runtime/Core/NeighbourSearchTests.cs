@@ -127,7 +127,6 @@ namespace Rivulet.Tests
             using IGpuBuffer boundaryBuffer = Gpu.CreateBuffer("Boundary", GpuBufferType.Structured, walls.Length, BoundaryParticle.Stride);
             using var hash = new GridHash(Gpu, layout, particles.Length, walls.Length);
             using var search = new NeighbourSearch(Gpu, layout, particles.Length, capacity);
-            search.SetSupportRadius(Gpu, H);
             state.SetData(particles, 0, 0, particles.Length);
             source.SetData(walls, 0, 0, walls.Length);
             hash.SortBoundary(source, boundary.Count, boundaryBuffer, 0, GridHash.StaticBoundarySet);

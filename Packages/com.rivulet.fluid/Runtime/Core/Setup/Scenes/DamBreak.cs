@@ -26,7 +26,7 @@ namespace Rivulet.Core.Setup.Scenes
             var p = parameters?.Clone() ?? new FluidParameters();
             p.ParticleRadius = spacing / 2f;
             p.PeriodicZ = true;
-            float rest = new SmoothingKernel(p.SupportRadius).RestSpacing(spacing);
+            float rest = p.RestSpacing;
             int across = (int)MathF.Round(columnWidth / rest), up = (int)MathF.Round(2f * columnWidth / rest);
             var positions = new List<Vector3>(across * up * SlabLayers);
             for (int k = 0; k < SlabLayers; k++)

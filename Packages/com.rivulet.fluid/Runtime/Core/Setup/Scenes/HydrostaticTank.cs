@@ -22,12 +22,12 @@ namespace Rivulet.Core.Setup.Scenes
             var p = parameters?.Clone() ?? new FluidParameters();
             p.ParticleRadius = spacing / 2f;
             float g = p.Gravity.Length();
-            float c = p.SpeedOfSound > 0 ? p.SpeedOfSound : 10f * MathF.Sqrt(2f * g * height);
+            float c = FluidSolver.ResolveSpeedOfSound(p, height);
             float stiffness = TaitEquation.Stiffness(p.RestDensity, c);
 
             // Stack layers from the floor at the rest spacing (where the lattice sums to rho0), each layer as thick as
             // its particles' volume at the local hydrostatic density.
-            float rest = new SmoothingKernel(p.SupportRadius).RestSpacing(spacing);
+            float rest = p.RestSpacing;
             var positions = new List<Vector3>();
             float y = 0f;
             var layerCenters = new List<float>();
@@ -44,7 +44,7 @@ namespace Rivulet.Core.Setup.Scenes
                     for (int j = 0; j < columnsZ; j++)
                     {
                         var position = new Vector3((i + 0.5f) * rest, layerCenters[k], (j + 0.5f) * rest);
-                        if (exclusions == null || !InsideAny(position, exclusions))
+                        if (exclusions == null || !ParticlesFromBounds.InsideAny(position, exclusions))
                             positions.Add(position);
                     }
 
@@ -59,14 +59,6 @@ namespace Rivulet.Core.Setup.Scenes
                 MaxObstacles = 4,
                 MaxObstacleSamples = 4096,
             };
-        }
-
-        static bool InsideAny(Vector3 p, IReadOnlyList<Bounds> boxes)
-        {
-            foreach (Bounds box in boxes)
-                if (box.Contains(p))
-                    return true;
-            return false;
         }
     }
 }

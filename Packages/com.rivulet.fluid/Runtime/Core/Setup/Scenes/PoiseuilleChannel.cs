@@ -32,7 +32,7 @@ namespace Rivulet.Core.Setup.Scenes
                 PeriodicX = true,
                 PeriodicZ = true,
             };
-            float rest = new SmoothingKernel(p.SupportRadius).RestSpacing(spacing);
+            float rest = p.RestSpacing;
             var positions = new List<Vector3>();
             float layer = width / particlesAcross;
             for (int k = 0; k < PeriodicLayers; k++)
