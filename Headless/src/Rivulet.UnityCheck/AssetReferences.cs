@@ -7,8 +7,8 @@ using System.Text.RegularExpressions;
 namespace Rivulet.UnityCheck
 {
     /// <summary>
-    /// Every GUID a prefab, scene, material or asset references must resolve to a .meta in the project (or be one
-    /// of Unity's built-in resources), and script / shader / compute-shader references must point at a file of
+    /// Every GUID a prefab, scene, material or asset references must resolve to a .meta in the project, to one of
+    /// Unity's built-in resources, or to a listed asset of another package (<see cref="DependencyAssets"/>), and script / shader / compute-shader references must point at a file of
     /// that kind, with the fileID Unity uses for it.
     /// </summary>
     public static class AssetReferences
@@ -23,8 +23,9 @@ namespace Rivulet.UnityCheck
                 .Where(f => SerializedExtensions.Contains(Path.GetExtension(f).ToLowerInvariant()) && !f.Contains($"{Path.DirectorySeparatorChar}.", StringComparison.Ordinal))
                 .OrderBy(f => f, StringComparer.Ordinal);
 
-        public static IReadOnlyList<string> Problems(IReadOnlyList<string> yamlRoots, IReadOnlyList<string> assetRoots)
+        public static IReadOnlyList<string> Problems(IReadOnlyList<string> yamlRoots, IReadOnlyList<string> assetRoots, DependencyAssets dependencies = null)
         {
+            dependencies ??= DependencyAssets.None;
             var guids = MetaFiles.Guids(assetRoots);
             var problems = new List<string>();
             foreach (string file in SerializedFiles(yamlRoots))
@@ -43,7 +44,7 @@ namespace Rivulet.UnityCheck
                 {
                     if (reference.Type == 0 || reference.IsBuiltIn)
                         continue;
-                    if (!guids.TryGetValue(reference.Guid, out string target))
+                    if (!guids.TryGetValue(reference.Guid, out string target) && !dependencies.TryResolve(reference.Guid, file, out target))
                     {
                         problems.Add($"{file}({reference.Line}): GUID {reference.Guid} does not resolve to any .meta in the project; the reference will be missing in Unity.");
                         continue;

@@ -128,15 +128,25 @@ namespace Rivulet.UnityCheck
             }
             foreach (IndexMember member in list)
                 output.AppendLine(inner + Member(member, isInterface, isStruct));
+            // A class declared IDisposable whose Dispose the surface leaves out: implemented explicitly, so the
+            // stub compiles without offering the package a public member nobody checked.
+            if (!isInterface && Regex.IsMatch(bases, @"\bIDisposable\b") && list.All(x => !x.Signature.Contains(" Dispose(", StringComparison.Ordinal)))
+                output.AppendLine(inner + "void System.IDisposable.Dispose() { }");
             if (children.TryGetValue(type, out var nested))
                 foreach (string child in nested)
                     EmitType(output, child, types, children, byType, allTypes, inner);
             output.AppendLine(indent + "}");
         }
 
+        /// <summary>
+        /// [Obsolete(SomeClass.Constant, false)] with the message as a literal: the constant lives in a class the
+        /// surface does not declare (URP's internal DeprecationMessage), and only the error flag matters to C#.
+        /// </summary>
+        static readonly Regex ObsoleteWithConstant = new Regex(@"\[Obsolete\((?<message>[A-Za-z_][\w.]*)(?<error>, (true|false))?\)\]");
+
         static string Member(IndexMember member, bool isInterface, bool isStruct)
         {
-            string s = member.Signature;
+            string s = ObsoleteWithConstant.Replace(member.Signature, m => $"[Obsolete(\"{m.Groups["message"].Value}\"{m.Groups["error"].Value})]");
             bool bodiless = isInterface || Regex.IsMatch(s, @"(^|\s)abstract\s");
             switch (member.Kind)
             {

@@ -32,8 +32,10 @@ namespace Rivulet.Tests.Unity
         public void EverySerializedReferenceResolves()
         {
             Assert.That(AssetReferences.SerializedFiles(AssetRoots), Is.Not.Empty);
-            Assert.That(AssetReferences.Problems(AssetRoots, AssetRoots), Is.Empty);
+            Assert.That(AssetReferences.Problems(AssetRoots, AssetRoots, Dependencies), Is.Empty);
         }
+
+        static DependencyAssets Dependencies => DependencyAssets.Load(Path.Combine(Paths.HeadlessRoot, "UnityApi", "dependency-assets.txt"), Paths.PackageRoot);
 
         /// <summary>Builds include only shaders something references: the Fluid Shaders asset must list every kernel file.</summary>
         [Test]
@@ -62,6 +64,10 @@ namespace Rivulet.Tests.Unity
                 File.WriteAllText(Path.Combine(root, "Runtime", "Gone.cs.meta"), "fileFormatVersion: 2\nguid: 22222222222222222222222222222222\nMonoImporter:\n");
                 File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset"), "--- !u!114 &11400000\nMonoBehaviour:\n  m_Script: {fileID: 11500000, guid: 33333333333333333333333333333333, type: 3}\n  sibling: {fileID: 42}\n");
                 File.WriteAllText(Path.Combine(root, "Runtime", "Bad.asset.meta"), "fileFormatVersion: 2\nguid: 4444444444444444444444444444444G\nNativeFormatImporter:\n");
+                // A URP material outside the folder allowed to use URP's assets.
+                const string urpLit = "933532a4fcc9baf4fa0491de14d08ed7";
+                File.WriteAllText(Path.Combine(root, "Runtime", "Floor.mat"), $"--- !u!21 &2100000\nMaterial:\n  m_Shader: {{fileID: 4800000, guid: {urpLit}, type: 3}}\n");
+                File.WriteAllText(Path.Combine(root, "Runtime", "Floor.mat.meta"), "fileFormatVersion: 2\nguid: 66666666666666666666666666666666\nNativeFormatImporter:\n");
                 Directory.CreateDirectory(Path.Combine(root, "Runtime", "Empty"));
                 File.WriteAllText(Path.Combine(root, "Runtime", "Empty.meta"), "fileFormatVersion: 2\nguid: 55555555555555555555555555555555\nfolderAsset: yes\nDefaultImporter:\n");
 
@@ -74,6 +80,8 @@ namespace Rivulet.Tests.Unity
                 var references = AssetReferences.Problems(new[] { root }, new[] { root });
                 Assert.That(references, Has.Some.Contains("GUID 33333333333333333333333333333333 does not resolve"));
                 Assert.That(references, Has.Some.Contains("fileID 42 names no object in this file"));
+                var urp = AssetReferences.Problems(new[] { root }, new[] { root }, DependencyAssets.Load(Path.Combine(Paths.HeadlessRoot, "UnityApi", "dependency-assets.txt"), root));
+                Assert.That(urp, Has.Some.Contains("GUID 933532a4fcc9baf4fa0491de14d08ed7 does not resolve"), "a URP asset outside the folder allowed to use it");
             }
             finally
             {

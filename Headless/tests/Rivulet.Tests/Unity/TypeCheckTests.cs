@@ -1,5 +1,8 @@
 using System.Collections.Generic;
+using System.IO;
 using System.Linq;
+using Microsoft.CodeAnalysis;
+using Microsoft.CodeAnalysis.CSharp;
 using NUnit.Framework;
 using Rivulet.UnityCheck;
 
@@ -45,6 +48,27 @@ namespace Rivulet.Tests.Unity
             Assert.That(results["Rivulet.Fluid.Havok"].Compiled, Is.EqualTo(configuration.InstalledPackages.ContainsKey("com.havok.physics")), "Havok assembly");
             Assert.That(results["Rivulet.Fluid.Editor"].Compiled, Is.EqualTo(configuration.IsEditor), "Editor assembly");
             Assert.That(results["Rivulet.Fluid.Tests.Editor"].Compiled, Is.EqualTo(configuration.IsEditor), "EditMode tests");
+        }
+
+        /// <summary>
+        /// URP 17 marks its Compatibility Mode members [Obsolete] with a message constant of its own internal
+        /// DeprecationMessage; the stubs keep them obsolete, so package code that uses them outside a deliberate
+        /// pragma warns here as in Unity 6, and not in 2022.3 where they are current.
+        /// </summary>
+        [TestCase("2022.3", false)]
+        [TestCase("6000.0", true)]
+        public void UrpCompatibilityModeMembersAreObsoleteOnlyInUnity6(string unity, bool obsolete)
+        {
+            UnityVersion version = UnityVersion.All.Single(v => v.Name == unity);
+            StubAssemblies stubs = StubAssemblies.Build(version, ApiSurface.LoadAll(Path.Combine(Paths.HeadlessRoot, "UnityApi", "surface")));
+            const string probe = "using UnityEngine.Rendering; using UnityEngine.Rendering.Universal;\n" +
+                                 "static class Probe { static RenderTargetIdentifier Color(ScriptableRenderer r) => r.cameraColorTargetHandle.nameID; }";
+            var references = stubs.Framework.Concat(new[] { "UnityEngine", "Unity.RenderPipelines.Core.Runtime", "Unity.RenderPipelines.Universal.Runtime" }.Select(n => stubs.References[n]));
+            var compilation = CSharpCompilation.Create("Probe", new[] { CSharpSyntaxTree.ParseText(probe, new CSharpParseOptions(LanguageVersion.CSharp9)) },
+                references, new CSharpCompilationOptions(OutputKind.DynamicallyLinkedLibrary));
+            var diagnostics = compilation.GetDiagnostics();
+            Assert.That(diagnostics.Where(d => d.Severity == DiagnosticSeverity.Error), Is.Empty);
+            Assert.That(diagnostics.Any(d => d.Id == "CS0618"), Is.EqualTo(obsolete), string.Join("\n", diagnostics));
         }
 
         [Test]

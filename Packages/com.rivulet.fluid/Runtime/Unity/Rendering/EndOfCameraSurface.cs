@@ -5,13 +5,13 @@ using UnityEngine.Rendering;
 namespace Rivulet.Rendering
 {
     /// <summary>
-    /// Draws registered Render Volumes under a scriptable render pipeline (URP) without touching the renderer
+    /// Draws registered Render Volumes under a scriptable render pipeline without touching the renderer
     /// asset: after each camera renders (RenderPipelineManager.endCameraRendering), one command buffer with every
     /// volume's passes runs on its target through ScriptableRenderContext.ExecuteCommandBuffer. It uses only
     /// engine API that exists in 2022.3 and Unity 6, so it works with URP 14 and URP 17 alike (RenderGraph or
     /// not). What it cannot do: sit between URP's opaque and transparent passes (the fluid lands after
-    /// post-processing) or see URP's depth texture (scene objects do not hide the fluid). A URP render pass
-    /// injected with EnqueuePass will replace it once URP's pass API can be checked here.
+    /// post-processing) or see the pipeline's depth texture (scene objects do not hide the fluid). Under URP the
+    /// URP assembly's render pass replaces it; it stays the path for other scriptable pipelines.
     /// </summary>
     public sealed class EndOfCameraSurface : RenderVolume.IPipelineHook
     {

@@ -11,9 +11,9 @@ namespace Rivulet.Rendering
     /// <see cref="SurfaceRecorder"/> (sphere depth, thickness, bilateral smoothing, normals, composite) from the
     /// body's stable particle copy. Built-in RP: one CommandBuffer per rendering camera at
     /// CameraEvent.BeforeForwardAlpha, added and removed by this component only, with a copy of the camera
-    /// colour for refraction. Scriptable pipelines (URP 14 and 17): <see cref="EndOfCameraSurface"/> draws the
-    /// same passes after each camera renders, without editing the renderer asset; a URP render pass can replace it
-    /// through <see cref="PipelineHook"/>.
+    /// colour for refraction. URP: the URP assembly's render pass, queued on each camera without editing the
+    /// renderer asset, installed through <see cref="PipelineHook"/>. Other scriptable pipelines:
+    /// <see cref="EndOfCameraSurface"/> draws the same passes after each camera renders.
     /// </summary>
     [AddComponentMenu("Rivulet/Render Volume")]
     public sealed class RenderVolume : MonoBehaviour
@@ -114,6 +114,9 @@ namespace Rivulet.Rendering
         /// <summary>Why nothing is drawn, or null.</summary>
         public string Problem => problem;
 
+        /// <summary>Whether this volume refracts the scene colour (a scriptable pipeline then provides its opaque texture).</summary>
+        public bool RefractsScene => refractScene;
+
         public FluidBody Fluid
         {
             get => fluid;
@@ -212,9 +215,10 @@ namespace Rivulet.Rendering
 
         /// <summary>
         /// Records the surface for <paramref name="camera"/> into <paramref name="cmd"/> (the URP pass calls this
-        /// too). <paramref name="cameraIsTexture"/>: the camera draws into a render texture (flipped on D3D-style
-        /// APIs), not straight into the back buffer. <paramref name="hasSceneColor"/>: the scene colour is a
-        /// separate texture (refraction); otherwise the fluid is drawn tinted over the scene without refraction.
+        /// with URP's camera target, depth texture and opaque texture). <paramref name="cameraIsTexture"/>: the
+        /// camera draws into a render texture (flipped on D3D-style APIs), not straight into the back buffer.
+        /// <paramref name="hasSceneColor"/>: the scene colour is a separate texture (refraction); otherwise the
+        /// fluid is drawn tinted over the scene without refraction.
         /// </summary>
         public void Record(CommandBuffer cmd, Camera camera, RenderTargetIdentifier cameraColor, RenderTargetIdentifier sceneColor, RenderTargetIdentifier sceneDepth, bool cameraIsTexture, bool hasSceneColor)
         {

@@ -1,0 +1,103 @@
+using System;
+using System.Collections.Generic;
+using Rivulet.Rendering;
+using UnityEngine;
+using UnityEngine.Rendering;
+using UnityEngine.Rendering.Universal;
+
+namespace Rivulet.Urp
+{
+    /// <summary>
+    /// The Render Volumes' surface passes as one URP render pass, before URP's transparent objects (where the
+    /// Built-in RP draws them too): each volume composites onto the camera's colour target, refracting URP's
+    /// opaque texture and hidden by URP's depth texture, so scene objects in front of the fluid hide it and
+    /// post-processing applies to it. URP 14, and Unity 6 in Compatibility Mode: <see cref="Execute"/>. Unity 6
+    /// with RenderGraph: RecordRenderGraph (FluidSurfacePass.RenderGraph.cs).
+    /// </summary>
+    sealed partial class FluidSurfacePass : ScriptableRenderPass, IDisposable
+    {
+        const string PassName = "Rivulet Fluid Surface";
+
+        // The textures ConfigureInput asks URP for, read through the global properties URP publishes them in
+        // (an identifier made from a property ID names "a globally set property").
+        static readonly int CameraDepthTextureId = Shader.PropertyToID("_CameraDepthTexture");
+        static readonly int CameraOpaqueTextureId = Shader.PropertyToID("_CameraOpaqueTexture");
+        static readonly RenderTargetIdentifier CameraDepthTexture = new RenderTargetIdentifier(CameraDepthTextureId);
+        static readonly RenderTargetIdentifier CameraOpaqueTexture = new RenderTargetIdentifier(CameraOpaqueTextureId);
+
+        readonly List<RenderVolume> volumes;
+        CommandBuffer commands = new CommandBuffer { name = PassName };
+
+        public FluidSurfacePass(List<RenderVolume> volumes)
+        {
+            this.volumes = volumes;
+            renderPassEvent = RenderPassEvent.BeforeRenderingTransparents;
+        }
+
+        /// <summary>
+        /// Asks URP for what this frame's volumes read: the depth texture always, the opaque colour texture only
+        /// when a volume refracts (it costs a copy of the camera colour).
+        /// </summary>
+        public void RequestInputs() =>
+            ConfigureInput(AnyRefracts() ? ScriptableRenderPassInput.Depth | ScriptableRenderPassInput.Color : ScriptableRenderPassInput.Depth);
+
+        bool AnyRefracts()
+        {
+            foreach (RenderVolume volume in volumes)
+            {
+                if (volume != null && volume.isActiveAndEnabled && volume.RefractsScene)
+                    return true;
+            }
+            return false;
+        }
+
+#if RIVULET_URP_17
+        // Unity 6 calls this only in Compatibility Mode (RenderGraph off), where URP marks it obsolete.
+#pragma warning disable CS0618, CS0672
+#endif
+        public override void Execute(ScriptableRenderContext context, ref RenderingData renderingData)
+        {
+            if (commands == null)
+                return;   // disposed after URP queued it this frame
+            ref CameraData cameraData = ref renderingData.cameraData;
+            ScriptableRenderer renderer = cameraData.renderer;
+            RenderTargetIdentifier color = renderer.cameraColorTargetHandle.nameID;
+            RenderTargetIdentifier depth = renderer.cameraDepthTargetHandle.nameID;
+            commands.Clear();
+            RecordVolumes(commands, cameraData.camera, color, CameraDepthTexture, CameraOpaqueTexture);
+            // URP keeps its attachments bound from pass to pass; the surface passes moved them, so restore them.
+            commands.SetRenderTarget(color, depth);
+            context.ExecuteCommandBuffer(commands);
+        }
+#if RIVULET_URP_17
+#pragma warning restore CS0618, CS0672
+#endif
+
+        void RecordVolumes(CommandBuffer cmd, Camera camera, RenderTargetIdentifier color, RenderTargetIdentifier sceneDepth, RenderTargetIdentifier opaque)
+        {
+            bool flipped = RendersIntoTexture(camera, color);
+            foreach (RenderVolume volume in volumes)
+            {
+                if (volume != null && volume.isActiveAndEnabled)
+                    volume.Record(cmd, camera, color, volume.RefractsScene ? opaque : new RenderTargetIdentifier(Texture2D.blackTexture), sceneDepth, flipped, volume.RefractsScene);
+            }
+        }
+
+        /// <summary>
+        /// URP's own rule (UniversalCameraData.IsHandleYFlipped): a camera draws into a texture, upside down on
+        /// D3D-style APIs, unless its colour target is the back buffer; scene-view and preview cameras always draw
+        /// into textures. Worked out from the target itself, which both URP paths have, with engine API only.
+        /// </summary>
+        static bool RendersIntoTexture(Camera camera, RenderTargetIdentifier color) =>
+            camera.targetTexture != null || camera.cameraType == CameraType.SceneView || camera.cameraType == CameraType.Preview ||
+            new RenderTargetIdentifier(color, 0, CubemapFace.Unknown, 0) != BackBuffer;
+
+        static readonly RenderTargetIdentifier BackBuffer = new RenderTargetIdentifier(BuiltinRenderTextureType.CameraTarget);
+
+        public void Dispose()
+        {
+            commands?.Release();
+            commands = null;
+        }
+    }
+}
