@@ -192,6 +192,12 @@ namespace Rivulet.Core.Solver
 
         public IGpuBuffer Boundary => boundary;
 
+        /// <summary>
+        /// Per grid cell, 1 where the cell's 3 x 3 x 3 block held fluid in the last substep (the boundary-density
+        /// pass skips wall particles elsewhere).
+        /// </summary>
+        public IGpuBuffer CellsNearFluid => cellsNearFluid;
+
         /// <summary>Force and torque per obstacle slot from the last substep.</summary>
         public IGpuBuffer ObstacleForces => obstacleForces;
 

@@ -270,7 +270,27 @@ namespace Rivulet.Tests
                 near++;
                 worst = Math.Max(worst, Math.Abs(wall.Density - (wall.BaseDensity + sum)) / (wall.BaseDensity + sum));
             }
-            TestContext.WriteLine($"{walls.Length} wall particles: {near} with fluid within h, {far} without; worst relative error {worst:E2}");
+            // The skip itself: the flags equal an independent marking of every cell whose 3 x 3 x 3 block holds
+            // fluid, and most walls sit in unflagged cells, so they were not searched.
+            var flags = new uint[grid.CellCount];
+            solver.CellsNearFluid.GetData(flags, 0, 0, flags.Length);
+            var expected = new uint[grid.CellCount];
+            foreach (FluidParticle p in particles)
+            {
+                var (x, y, z) = grid.CellOf(p.Position);
+                for (int dz = -1; dz <= 1; dz++)
+                for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++)
+                {
+                    int cx = x + dx, cy = y + dy, cz = z + dz;
+                    if (cx >= 0 && cx < grid.DimX && cy >= 0 && cy < grid.DimY && cz >= 0 && cz < grid.DimZ)
+                        expected[grid.CellIndex(cx, cy, cz)] = 1u;
+                }
+            }
+            Assert.That(flags, Is.EqualTo(expected), "cells flagged near the fluid");
+            int skipped = walls.Count(w => flags[grid.Hash(w.Position)] == 0u);
+            TestContext.WriteLine($"{walls.Length} wall particles: {near} with fluid within h, {far} without; {skipped} skipped (unflagged cells, {flags.Count(f => f == 0u)} of {flags.Length}); worst relative error {worst:E2}");
+            Assert.That(skipped, Is.GreaterThan(walls.Length / 2), "most walls skip the search");
             Assert.That(far, Is.GreaterThan(near), "most of this tank's walls are out of the fluid's reach");
             Assert.That(near, Is.GreaterThan(100));
             Assert.That(worst, Is.LessThan(1e-5), "near the fluid, the GPU sum equals the independent one (float summation order aside)");
