@@ -64,9 +64,13 @@ namespace Rivulet.Urp
             RenderTargetIdentifier color = renderer.cameraColorTargetHandle.nameID;
             RenderTargetIdentifier depth = renderer.cameraDepthTargetHandle.nameID;
             commands.Clear();
-            RecordVolumes(commands, cameraData.camera, color, CameraDepthTexture, CameraOpaqueTexture);
-            // URP keeps its attachments bound from pass to pass; the surface passes moved them, so restore them.
+            Camera camera = cameraData.camera;
+            RecordVolumes(commands, camera, color, CameraDepthTexture, CameraOpaqueTexture);
+            // URP keeps its attachments bound from pass to pass; the surface passes moved them, so restore them,
+            // with the camera's viewport where it draws straight into the back buffer (setting a target resets it).
             commands.SetRenderTarget(color, depth);
+            if (!RendersIntoTexture(camera, color))
+                commands.SetViewport(camera.pixelRect);
             context.ExecuteCommandBuffer(commands);
         }
 #if RIVULET_URP_17

@@ -66,7 +66,7 @@ namespace Rivulet.Urp
         {
             if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
                 return;
-            if (!(GraphicsSettings.currentRenderPipeline is UniversalRenderPipelineAsset))
+            if (!UrpSupport.IsActive)
                 return;   // the pipeline changed at run time: re-enable the Render Volumes to follow it
             UniversalAdditionalCameraData cameraData = camera.GetUniversalAdditionalCameraData();
             // Overlay cameras of a stack draw over the base camera's image with their own projection (often a
