@@ -76,18 +76,7 @@ namespace Rivulet.Shaders
         }
 
         /// <summary>Every keyword combination Unity would compile: one keyword (or none) from each multi_compile set.</summary>
-        public IEnumerable<IReadOnlyList<string>> KeywordCombinations()
-        {
-            IEnumerable<IReadOnlyList<string>> combinations = new[] { (IReadOnlyList<string>)Array.Empty<string>() };
-            foreach (IReadOnlyList<string> set in KeywordSets)
-            {
-                combinations = combinations.SelectMany(prefix => set.Select(keyword =>
-                    IsNoKeyword(keyword) ? prefix : (IReadOnlyList<string>)prefix.Append(keyword).ToArray())).ToArray();
-            }
-            return combinations;
-        }
-
-        public static bool IsNoKeyword(string keyword) => keyword.Trim('_').Length == 0;
+        public IEnumerable<IReadOnlyList<string>> KeywordCombinations() => MultiCompile.Combinations(KeywordSets);
 
         public KernelDeclaration Kernel(string name) =>
             Kernels.FirstOrDefault(k => k.Name == name)

@@ -11,7 +11,7 @@ namespace Rivulet.Shaders
         {
             Source = source;
             Kernel = source.Kernel(kernel);
-            Keywords = (keywords ?? Array.Empty<string>()).Where(k => !ComputeSource.IsNoKeyword(k)).Distinct().OrderBy(k => k, StringComparer.Ordinal).ToArray();
+            Keywords = (keywords ?? Array.Empty<string>()).Where(k => !MultiCompile.IsNoKeyword(k)).Distinct().OrderBy(k => k, StringComparer.Ordinal).ToArray();
             ExtraDefines = extraDefines ?? new Dictionary<string, string>();
         }
 

@@ -20,7 +20,7 @@ namespace Rivulet.Shaders
         static readonly Regex ZWriteLine = new(@"\bZWrite\s+(?<value>On|Off)\b");
         static readonly Regex ZTestLine = new(@"\bZTest\s+(?<value>\w+)");
         static readonly Regex BlendLine = new(@"\bBlend\s+(?<src>\w+)\s+(?<dst>\w+)");
-        static readonly Regex MultiCompile = new(@"#pragma\s+multi_compile(_local)?\s+(?<keywords>[^\r\n]+)");
+        static readonly Regex MultiCompileLine = new(@"#pragma\s+multi_compile(_local)?\s+(?<keywords>[^\r\n]+)");
         static readonly Regex ShadowCasterShortcut = new(@"#pragma\s+multi_compile_shadowcaster\b");
         static readonly Regex LightModeTag = new(@"""LightMode""\s*=\s*""(?<mode>\w+)""");
 
@@ -61,27 +61,13 @@ namespace Rivulet.Shaders
                 string ztest = ZTestLine.Match(body) is { Success: true } t ? t.Groups["value"].Value : "LEqual";
                 Match blend = BlendLine.Match(body);
                 string blendMode = blend.Success ? blend.Groups["src"].Value + " " + blend.Groups["dst"].Value : "Off";
-                var keywords = new List<string>();
                 var keywordSets = new List<IReadOnlyList<string>>();
-                foreach (Match line in MultiCompile.Matches(body))
-                {
-                    var set = new List<string>();
-                    foreach (string keyword in line.Groups["keywords"].Value.Split(' ', StringSplitOptions.RemoveEmptyEntries))
-                    {
-                        bool none = keyword == "_" || keyword.StartsWith("__", StringComparison.Ordinal);
-                        set.Add(none ? null : keyword);
-                        if (!none)
-                            keywords.Add(keyword);
-                    }
-                    keywordSets.Add(set);
-                }
+                foreach (Match line in MultiCompileLine.Matches(body))
+                    keywordSets.Add(line.Groups["keywords"].Value.Split(' ', StringSplitOptions.RemoveEmptyEntries));
                 if (ShadowCasterShortcut.IsMatch(body))
-                {
-                    keywords.AddRange(ShadowCasterKeywords);
                     keywordSets.Add(ShadowCasterKeywords);
-                }
                 string lightMode = LightModeTag.Match(body) is { Success: true } l ? l.Groups["mode"].Value : null;
-                passes.Add(new ShaderLabPass(name, includes[includes.Count - 1].Groups["path"].Value, vertex, fragment, zwrite, ztest, blendMode, keywords, lightMode, keywordSets));
+                passes.Add(new ShaderLabPass(name, includes[includes.Count - 1].Groups["path"].Value, vertex, fragment, zwrite, ztest, blendMode, lightMode, keywordSets));
             }
             if (passes.Count == 0)
                 throw new FormatException($"{path}: no HLSLPROGRAM passes found.");
@@ -92,20 +78,16 @@ namespace Rivulet.Shaders
     /// <param name="Program">The .hlsl the pass includes (its last #include), as written ("Packages/...").</param>
     /// <param name="ZTest">ShaderLab's comparison name (LEqual, Always...).</param>
     /// <param name="Blend">"Off", or the source and destination factors ("One One", "SrcAlpha OneMinusSrcAlpha").</param>
-    /// <param name="Keywords">The keywords of its multi_compile lines (each one a variant besides the keyword-less one).</param>
     /// <param name="LightMode">Its "LightMode" tag (ShadowCaster...), or null for a pass without one.</param>
-    /// <param name="KeywordSets">One entry per multi_compile line: its choices, null for "_" (no keyword).</param>
-    public sealed record ShaderLabPass(string Name, string Program, string VertexEntry, string FragmentEntry, bool ZWrite, string ZTest, string Blend, IReadOnlyList<string> Keywords, string LightMode,
+    /// <param name="KeywordSets">One entry per multi_compile line: its keywords, "_" for none of them.</param>
+    public sealed record ShaderLabPass(string Name, string Program, string VertexEntry, string FragmentEntry, bool ZWrite, string ZTest, string Blend, string LightMode,
         IReadOnlyList<IReadOnlyList<string>> KeywordSets)
     {
+        /// <summary>The keywords of its multi_compile lines (each one a variant besides the keyword-less one).</summary>
+        public IReadOnlyList<string> Keywords { get; } = MultiCompile.Keywords(KeywordSets);
+
         /// <summary>Every variant Unity builds: one choice from each multi_compile line, as defines (null for none).</summary>
-        public IEnumerable<IReadOnlyDictionary<string, string>> Variants()
-        {
-            IEnumerable<List<string>> combinations = new[] { new List<string>() };
-            foreach (IReadOnlyList<string> set in KeywordSets)
-                combinations = combinations.SelectMany(chosen => set.Select(choice => choice == null ? chosen : new List<string>(chosen) { choice }));
-            foreach (List<string> chosen in combinations)
-                yield return chosen.Count == 0 ? null : chosen.ToDictionary(k => k, _ => "1");
-        }
+        public IEnumerable<IReadOnlyDictionary<string, string>> Variants() =>
+            MultiCompile.Combinations(KeywordSets).Select(chosen => chosen.Count == 0 ? null : (IReadOnlyDictionary<string, string>)chosen.ToDictionary(k => k, _ => "1"));
     }
 }

@@ -8,8 +8,9 @@ namespace Rivulet.UnityCheck
 {
     /// <summary>
     /// Every GUID a prefab, scene, material or asset references must resolve to a .meta in the project, to one of
-    /// Unity's built-in resources, or to a listed asset of another package (<see cref="DependencyAssets"/>), and script / shader / compute-shader references must point at a file of
-    /// that kind, with the fileID Unity uses for it.
+    /// Unity's built-in resources, or to a listed asset of another package (<see cref="DependencyAssets"/>), and
+    /// script / shader / compute-shader references must point at a file of that kind, with the fileID Unity uses
+    /// for it.
     /// </summary>
     public static class AssetReferences
     {

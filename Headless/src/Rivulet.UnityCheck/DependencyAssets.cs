@@ -16,6 +16,10 @@ namespace Rivulet.UnityCheck
 
         public static DependencyAssets None { get; } = new DependencyAssets();
 
+        /// <summary>The project's list (Headless/UnityApi/dependency-assets.txt), with folders relative to <paramref name="packageRoot"/>.</summary>
+        public static DependencyAssets ForProject(string projectRoot, string packageRoot) =>
+            Load(Path.Combine(projectRoot, "Headless", "UnityApi", "dependency-assets.txt"), packageRoot);
+
         public static DependencyAssets Load(string file, string packageRoot)
         {
             var result = new DependencyAssets();

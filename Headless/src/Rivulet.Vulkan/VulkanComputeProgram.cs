@@ -32,7 +32,7 @@ namespace Rivulet.Vulkan
         {
             this.device = device;
             this.source = source;
-            knownKeywords = new HashSet<string>(source.KeywordSets.SelectMany(s => s).Where(k => !ComputeSource.IsNoKeyword(k)), StringComparer.Ordinal);
+            knownKeywords = new HashSet<string>(source.KeywordSets.SelectMany(s => s).Where(k => !MultiCompile.IsNoKeyword(k)), StringComparer.Ordinal);
             kernels = source.Kernels.Select(k => new KernelState(k.Name)).ToArray();
             RefreshVariants();
         }

@@ -28,6 +28,19 @@ namespace Rivulet.Cli.Rendering
                 0f, 0f, b, 0f);
         }
 
+        /// <summary>
+        /// Perspective as on OpenGL / OpenGL ES (what GL.GetGPUProjectionMatrix gives there): not reversed, clip z in
+        /// [-w, w] with z / w = -1 at the near plane and 1 at the far one; x and y as <see cref="Perspective"/>.
+        /// Drawn on the Vulkan host, only the half with z / w > 0 survives Vulkan's [0, w] clip.
+        /// </summary>
+        public static Matrix4x4 OpenGlPerspective(float verticalFovRadians, float aspect, float near, float far)
+        {
+            Matrix4x4 p = Perspective(verticalFovRadians, aspect, near, far);
+            p.M33 = -(far + near) / (far - near);
+            p.M43 = -2f * far * near / (far - near);
+            return p;
+        }
+
         /// <summary>Orthographic, reversed Z: depth = (z + f) / (f - n) over view z in [-f, -n] (1 at the near plane).</summary>
         public static Matrix4x4 Orthographic(float halfHeight, float aspect, float near, float far)
         {

@@ -176,11 +176,7 @@ namespace Rivulet.Tests.Rendering
             const float fov = 0.8f, near = 0.1f, far = 10f, radius = 0.3f;
             var centre = new Vector3(0f, 0f, -2f);
             float t = MathF.Tan(fov / 2f);
-            var glProjection = new Matrix4x4(
-                1f / t, 0f, 0f, 0f,
-                0f, 1f / t, 0f, 0f,
-                0f, 0f, -(far + near) / (far - near), -1f,
-                0f, 0f, -2f * far * near / (far - near), 0f);
+            Matrix4x4 glProjection = HeadlessCamera.OpenGlPerspective(fov, 1f, near, far);
             ShaderLabPass pass = Pass("DepthOnly");
             Assert.That(pass.LightMode, Is.EqualTo("DepthOnly"));
             using IGpuBuffer particles = Particles(new FluidParticle { Position = centre, Density = 1000f });

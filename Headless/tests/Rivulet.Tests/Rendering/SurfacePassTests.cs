@@ -368,10 +368,7 @@ namespace Rivulet.Tests.Rendering
             // the right (behind: fluid drawn). (Read in the wrong convention, 1.8 m decodes as about 3 m.)
             const int size = 16;
             const float near = 0.1f, far = 10f, fov = 0.9f;
-            float t = MathF.Tan(fov / 2f);
-            Matrix4x4 projection = openGl
-                ? new Matrix4x4(1f / t, 0f, 0f, 0f, 0f, -1f / t, 0f, 0f, 0f, 0f, -(far + near) / (far - near), -1f, 0f, 0f, -2f * far * near / (far - near), 0f)
-                : HeadlessCamera.Perspective(fov, 1f, near, far);
+            Matrix4x4 projection = openGl ? HeadlessCamera.OpenGlPerspective(fov, 1f, near, far) : HeadlessCamera.Perspective(fov, 1f, near, far);
             SurfaceView view = HeadlessCamera.View(Matrix4x4.Identity, projection, false, size, size);
             float Raw(float eyeDepth)
             {

@@ -32,10 +32,8 @@ namespace Rivulet.Tests.Unity
         public void EverySerializedReferenceResolves()
         {
             Assert.That(AssetReferences.SerializedFiles(AssetRoots), Is.Not.Empty);
-            Assert.That(AssetReferences.Problems(AssetRoots, AssetRoots, Dependencies), Is.Empty);
+            Assert.That(AssetReferences.Problems(AssetRoots, AssetRoots, DependencyAssets.ForProject(Paths.ProjectRoot, Paths.PackageRoot)), Is.Empty);
         }
-
-        static DependencyAssets Dependencies => DependencyAssets.Load(Path.Combine(Paths.HeadlessRoot, "UnityApi", "dependency-assets.txt"), Paths.PackageRoot);
 
         /// <summary>Builds include only shaders something references: the Fluid Shaders asset must list every kernel file.</summary>
         [Test]
@@ -80,7 +78,7 @@ namespace Rivulet.Tests.Unity
                 var references = AssetReferences.Problems(new[] { root }, new[] { root });
                 Assert.That(references, Has.Some.Contains("GUID 33333333333333333333333333333333 does not resolve"));
                 Assert.That(references, Has.Some.Contains("fileID 42 names no object in this file"));
-                var urp = AssetReferences.Problems(new[] { root }, new[] { root }, DependencyAssets.Load(Path.Combine(Paths.HeadlessRoot, "UnityApi", "dependency-assets.txt"), root));
+                var urp = AssetReferences.Problems(new[] { root }, new[] { root }, DependencyAssets.ForProject(Paths.ProjectRoot, root));
                 Assert.That(urp, Has.Some.Contains("GUID 933532a4fcc9baf4fa0491de14d08ed7 does not resolve"), "a URP asset outside the folder allowed to use it");
             }
             finally

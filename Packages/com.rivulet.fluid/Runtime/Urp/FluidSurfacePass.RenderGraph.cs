@@ -35,7 +35,7 @@ namespace Rivulet.Urp
                 builder.UseTexture(data.Color, AccessFlags.ReadWrite);
                 // ConfigureInput made URP produce these and publish them as globals.
                 builder.UseGlobalTexture(CameraDepthTextureId);
-                if (AnyRefracts())
+                if (readsOpaque)
                     builder.UseGlobalTexture(CameraOpaqueTextureId);
                 builder.AllowGlobalStateModification(true);   // the surface sets global textures and constants
                 builder.AllowPassCulling(false);
@@ -46,7 +46,8 @@ namespace Rivulet.Urp
         static void Render(PassData data, UnsafeGraphContext context)
         {
             CommandBuffer cmd = CommandBufferHelpers.GetNativeCommandBuffer(context.cmd);
-            data.Pass.RecordVolumes(cmd, data.Camera, data.Color, CameraDepthTexture, CameraOpaqueTexture);
+            RenderTargetIdentifier color = data.Color;
+            data.Pass.RecordVolumes(cmd, data.Camera, color, RendersIntoTexture(data.Camera, color));
         }
     }
 }

@@ -25,8 +25,9 @@ namespace Rivulet.Urp
         static readonly RenderTargetIdentifier CameraDepthTexture = new RenderTargetIdentifier(CameraDepthTextureId);
         static readonly RenderTargetIdentifier CameraOpaqueTexture = new RenderTargetIdentifier(CameraOpaqueTextureId);
 
-        readonly List<RenderVolume> volumes;
+        readonly List<RenderVolume> volumes;   // the registered ones: each leaves the list when disabled
         CommandBuffer commands = new CommandBuffer { name = PassName };
+        bool readsOpaque;                      // what RequestInputs asked for this camera
 
         public FluidSurfacePass(List<RenderVolume> volumes)
         {
@@ -38,17 +39,12 @@ namespace Rivulet.Urp
         /// Asks URP for what this frame's volumes read: the depth texture always, the opaque colour texture only
         /// when a volume refracts (it costs a copy of the camera colour).
         /// </summary>
-        public void RequestInputs() =>
-            ConfigureInput(AnyRefracts() ? ScriptableRenderPassInput.Depth | ScriptableRenderPassInput.Color : ScriptableRenderPassInput.Depth);
-
-        bool AnyRefracts()
+        public void RequestInputs()
         {
+            readsOpaque = false;
             foreach (RenderVolume volume in volumes)
-            {
-                if (volume != null && volume.isActiveAndEnabled && volume.RefractsScene)
-                    return true;
-            }
-            return false;
+                readsOpaque |= volume.RefractsScene;
+            ConfigureInput(readsOpaque ? ScriptableRenderPassInput.Depth | ScriptableRenderPassInput.Color : ScriptableRenderPassInput.Depth);
         }
 
 #if RIVULET_URP_17
@@ -65,11 +61,12 @@ namespace Rivulet.Urp
             RenderTargetIdentifier depth = renderer.cameraDepthTargetHandle.nameID;
             commands.Clear();
             Camera camera = cameraData.camera;
-            RecordVolumes(commands, camera, color, CameraDepthTexture, CameraOpaqueTexture);
+            bool intoTexture = RendersIntoTexture(camera, color);
+            RecordVolumes(commands, camera, color, intoTexture);
             // URP keeps its attachments bound from pass to pass; the surface passes moved them, so restore them,
             // with the camera's viewport where it draws straight into the back buffer (setting a target resets it).
             commands.SetRenderTarget(color, depth);
-            if (!RendersIntoTexture(camera, color))
+            if (!intoTexture)
                 commands.SetViewport(camera.pixelRect);
             context.ExecuteCommandBuffer(commands);
         }
@@ -77,14 +74,10 @@ namespace Rivulet.Urp
 #pragma warning restore CS0618, CS0672
 #endif
 
-        void RecordVolumes(CommandBuffer cmd, Camera camera, RenderTargetIdentifier color, RenderTargetIdentifier sceneDepth, RenderTargetIdentifier opaque)
+        void RecordVolumes(CommandBuffer cmd, Camera camera, RenderTargetIdentifier color, bool intoTexture)
         {
-            bool flipped = RendersIntoTexture(camera, color);
             foreach (RenderVolume volume in volumes)
-            {
-                if (volume != null && volume.isActiveAndEnabled)
-                    volume.Record(cmd, camera, color, volume.RefractsScene ? opaque : new RenderTargetIdentifier(Texture2D.blackTexture), sceneDepth, flipped, volume.RefractsScene);
-            }
+                volume.RecordOnPipelineCamera(camera, cmd, color, CameraDepthTexture, CameraOpaqueTexture, intoTexture);
         }
 
         /// <summary>

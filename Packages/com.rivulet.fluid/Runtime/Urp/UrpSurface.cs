@@ -64,7 +64,7 @@ namespace Rivulet.Urp
 
         void OnBeginCamera(ScriptableRenderContext context, Camera camera)
         {
-            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
+            if (!SurfaceCameras.Draw(camera))
                 return;
             if (!UrpSupport.IsActive)
                 return;   // the pipeline changed at run time: re-enable the Render Volumes to follow it

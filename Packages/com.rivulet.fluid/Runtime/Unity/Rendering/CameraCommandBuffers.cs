@@ -31,7 +31,7 @@ namespace Rivulet.Rendering
 
         void OnPreCull(Camera camera)
         {
-            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
+            if (!SurfaceCameras.Draw(camera))
                 return;
             if (!buffers.TryGetValue(camera, out CommandBuffer cmd))
             {

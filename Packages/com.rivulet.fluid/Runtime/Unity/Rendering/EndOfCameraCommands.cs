@@ -27,7 +27,7 @@ namespace Rivulet.Rendering
 
         void OnEndCamera(ScriptableRenderContext context, Camera camera)
         {
-            if (camera.cameraType != CameraType.Game && camera.cameraType != CameraType.SceneView)
+            if (!SurfaceCameras.Draw(camera))
                 return;
             cmd.Clear();
             record(camera, cmd);

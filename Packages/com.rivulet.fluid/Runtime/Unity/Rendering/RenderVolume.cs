@@ -201,7 +201,7 @@ namespace Rivulet.Rendering
         /// </summary>
         public void RecordOnCamera(Camera camera, CommandBuffer cmd, RenderTargetIdentifier sceneDepth, bool cameraIsTexture)
         {
-            RenderTargetIdentifier sceneColor = new RenderTargetIdentifier(Texture2D.blackTexture);
+            RenderTargetIdentifier sceneColor = NoSceneColor;
             if (refractScene)
             {
                 cmd.GetTemporaryRT(SceneCopyId, camera.pixelWidth, camera.pixelHeight, 0, FilterMode.Bilinear, RenderTextureFormat.DefaultHDR);
@@ -214,13 +214,24 @@ namespace Rivulet.Rendering
         }
 
         /// <summary>
-        /// Records the surface for <paramref name="camera"/> into <paramref name="cmd"/> (the URP pass calls this
-        /// with URP's camera target, depth texture and opaque texture). <paramref name="cameraIsTexture"/>: the
-        /// camera draws into a render texture (flipped on D3D-style APIs), not straight into the back buffer.
+        /// Records this volume inside a scriptable pipeline's camera (the URP pass): onto the pipeline's colour
+        /// target <paramref name="cameraColor"/>, refracting <paramref name="opaqueColor"/>, the copy of the scene
+        /// the pipeline made, when Refract Scene is on, and hidden by the pipeline's <paramref name="sceneDepth"/>.
+        /// </summary>
+        public void RecordOnPipelineCamera(Camera camera, CommandBuffer cmd, RenderTargetIdentifier cameraColor, RenderTargetIdentifier sceneDepth,
+            RenderTargetIdentifier opaqueColor, bool cameraIsTexture) =>
+            Record(cmd, camera, cameraColor, refractScene ? opaqueColor : NoSceneColor, sceneDepth, cameraIsTexture, refractScene);
+
+        /// <summary>What the composite samples as the scene colour when the volume does not refract.</summary>
+        static RenderTargetIdentifier NoSceneColor => new RenderTargetIdentifier(Texture2D.blackTexture);
+
+        /// <summary>
+        /// Records the surface for <paramref name="camera"/> into <paramref name="cmd"/>. <paramref name="cameraIsTexture"/>:
+        /// the camera draws into a render texture (flipped on D3D-style APIs), not straight into the back buffer.
         /// <paramref name="hasSceneColor"/>: the scene colour is a separate texture (refraction); otherwise the
         /// fluid is drawn tinted over the scene without refraction.
         /// </summary>
-        public void Record(CommandBuffer cmd, Camera camera, RenderTargetIdentifier cameraColor, RenderTargetIdentifier sceneColor, RenderTargetIdentifier sceneDepth, bool cameraIsTexture, bool hasSceneColor)
+        void Record(CommandBuffer cmd, Camera camera, RenderTargetIdentifier cameraColor, RenderTargetIdentifier sceneColor, RenderTargetIdentifier sceneDepth, bool cameraIsTexture, bool hasSceneColor)
         {
             GraphicsBuffer particles = fluid != null ? fluid.RenderParticles : null;
             if (particles == null || material == null)

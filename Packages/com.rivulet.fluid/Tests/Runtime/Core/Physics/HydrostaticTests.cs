@@ -18,8 +18,9 @@ namespace Rivulet.Tests.Physics
     /// the second runs with the undamped solver, which must keep the fluid at rest (v_rms below 1% of sqrt(g H)).
     /// Then the bulk density is within 1% of rho0, the pressure falls with height at rho0 g within 5%, and no
     /// particle has left the tank. The slope is the mean of a line fit to every frame of the last half second:
-    /// a weakly compressible tank carries small acoustic oscillations, so one frame's fit is one sample of a spread
-    /// of a few percent (and moves with the rounding of the force sums), while their mean is steady. (Walled tanks are exercised by the dam-break and moving-box tests.)
+    /// a weakly compressible tank carries small acoustic oscillations, so one frame's fit is one sample of a
+    /// spread of a few percent (and moves with the rounding of the force sums), while their mean is steady.
+    /// (Walled tanks are exercised by the dam-break and moving-box tests.)
     /// </summary>
     [Category("Physics")]
     public sealed class HydrostaticTests
