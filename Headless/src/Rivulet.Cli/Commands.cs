@@ -15,11 +15,15 @@ namespace Rivulet.Cli
             "usage: rivulet <command> [options]\n" +
             "  run <explosion|wave|dam-break|hydrostatic> [--particles N | --radius R] [--seconds S] [--substeps K]\n" +
             "      [--fps F] [--device D] [--out DIR] [--seed N] [--snapshots t1,t2,...] [--width W] [--height H] [--validation]\n" +
-            "      [--render surface|points]\n" +
+            "      [--render surface|points] [--solver dfsph|wcsph] [--time accurate|realtime]\n" +
             "                          simulate a scene; write frames (the package's surface passes, or CPU points), series.csv,\n" +
             "                          summary.json, snapshots\n" +
-            "  bench [--counts N1,N2,...] [--substeps K] [--warmup K] [--device D] [--out DIR]\n" +
-            "                          per-kernel GPU timings, ms per substep and memory for a sweep of particle counts\n" +
+            "  bench [--counts N1,N2,...] [--scene S1,S2] [--solver dfsph,wcsph] [--seconds S] [--device D] [--out DIR]\n" +
+            "                          ms per simulated second and per substep, per-kernel GPU timings, iterations and memory\n" +
+            "                          for each scene, particle count and solver\n" +
+            "  soak [--substeps N] [--particles N] [--frame K] [--report-every K] [--device D] [--out DIR] [--validation]\n" +
+            "                          step a settled hydrostatic tank for a long run (10^5 substeps) and report memory\n" +
+            "                          (resident, C heap, driver allocations), energy, density error, resets and escapes\n" +
             "  devices                 list the Vulkan devices\n" +
             "  smoke [--device D] [--count N] [--validation]\n" +
             "                          run the package's prefix-sum kernel on N uints and check it against the CPU\n" +
@@ -37,6 +41,8 @@ namespace Rivulet.Cli
                 return RunCommand.Execute(args, output, errors);
             if (args[0] == "bench")
                 return BenchCommand.Execute(args, output, errors);
+            if (args[0] == "soak")
+                return SoakCommand.Execute(args, output, errors);
             var options = new Options(args, 1);
             switch (args[0])
             {
@@ -48,7 +54,7 @@ namespace Rivulet.Cli
                 case "smoke":
                     return Smoke(options, output);
                 default:
-                    throw new UsageException($"unknown command '{args[0]}'; commands are run, bench, devices, smoke, help.");
+                    throw new UsageException($"unknown command '{args[0]}'; commands are run, bench, soak, devices, smoke, help.");
             }
         }
 

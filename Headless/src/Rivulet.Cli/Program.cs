@@ -11,7 +11,10 @@ namespace Rivulet.Cli
     {
         public static int Main(string[] args) => Run(args, Console.Out, Console.Error);
 
-        /// <summary>Runs a command line; 0 on success, 2 for bad input, 3 when the GPU or a kernel fails.</summary>
+        /// <summary>
+        /// Runs a command line; 0 on success, 2 for bad input, 3 when the GPU or a kernel fails, 4 for an unexpected
+        /// error, 128 + N when stopped by signal N (130 for Ctrl-C). A failed command leaves no partial output.
+        /// </summary>
         public static int Run(string[] args, TextWriter output, TextWriter errors)
         {
             try
@@ -37,6 +40,18 @@ namespace Rivulet.Cli
             {
                 errors.WriteLine("rivulet: " + e.Message);
                 return 3;
+            }
+            catch (Run.InterruptedException e)
+            {
+                errors.WriteLine($"rivulet: {e.Message}; the partial output was removed.");
+                return e.ExitCode;
+            }
+            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is InvalidOperationException || e is ArgumentException)
+            {
+                errors.WriteLine($"rivulet: unexpected {e.GetType().Name}: {e.Message} (set RIVULET_TRACE=1 for the stack); the partial output was removed.");
+                if (Environment.GetEnvironmentVariable("RIVULET_TRACE") == "1")
+                    errors.WriteLine(e);
+                return 4;
             }
         }
     }

@@ -9,24 +9,21 @@ namespace Rivulet.Vulkan
     /// <summary>
     /// Records dispatches and copies into a command buffer in issue order, with the compute-to-compute
     /// memory barrier Unity inserts between dependent dispatches, and submits at the next sync point
-    /// (a readback, an upload, or a full batch). Each dispatch gets its own descriptor set and its own
-    /// copy of the uniform block, so later uniform changes never affect earlier dispatches.
+    /// (a readback, an upload, or a full batch). Each command of a batch binds its own persistent descriptor
+    /// set with its own uniform slot (<see cref="DescriptorSetCache"/>), so later uniform changes never affect
+    /// earlier commands and nothing is allocated per command once a simulation's pattern has been seen.
     /// Recording allocates no managed memory.
     /// </summary>
     sealed unsafe partial class CommandStream : IDisposable
     {
         const int MaxCommandsPerBatch = 2048;
-        const int RingBytes = 4 << 20;
-        const uint SetsPerPool = 512;
 
         readonly VulkanContext context;
         readonly Vk vk;
         readonly bool timing;
         readonly bool omitBarriers;
-        readonly List<DescriptorPool> pools = new();
         readonly string[] queryKernels = new string[MaxCommandsPerBatch];
         readonly string[] queryMarkers = new string[MaxCommandsPerBatch];
-        readonly int ringAlignment;
         readonly double timestampPeriod;
         // Shader stages that can touch storage buffers: compute, plus vertex and fragment on a graphics queue,
         // so that draws join the same read/write ordering as dispatches (see Rendering/CommandStream.Rendering.cs).
@@ -35,11 +32,6 @@ namespace Rivulet.Vulkan
         CommandBuffer commandBuffer;
         Fence fence;
         QueryPool queryPool;
-        VkBuffer ringBuffer;
-        DeviceMemory ringMemory;
-        byte* ring;
-        int ringOffset;
-        int poolIndex;
         int commands;
         bool recording;
 
@@ -50,7 +42,6 @@ namespace Rivulet.Vulkan
             this.timing = timing;
             this.omitBarriers = omitBarriers;
             timestampPeriod = context.Properties.Limits.TimestampPeriod;
-            ringAlignment = (int)Math.Max(64ul, context.Properties.Limits.MinUniformBufferOffsetAlignment);
             shaderStages = PipelineStageFlags.ComputeShaderBit
                 | (context.QueueSupportsGraphics ? PipelineStageFlags.VertexShaderBit | PipelineStageFlags.FragmentShaderBit : 0);
 
@@ -88,29 +79,9 @@ namespace Rivulet.Vulkan
                 context.Objects.Created("VkQueryPool");
             }
 
-            var ringInfo = new BufferCreateInfo
-            {
-                SType = StructureType.BufferCreateInfo,
-                Size = RingBytes,
-                Usage = BufferUsageFlags.UniformBufferBit,
-                SharingMode = SharingMode.Exclusive,
-            };
-            VkCheck.Ok(vk.CreateBuffer(context.Device, &ringInfo, null, out ringBuffer), "vkCreateBuffer (uniform ring)");
-            context.Objects.Created("VkBuffer");
-            vk.GetBufferMemoryRequirements(context.Device, ringBuffer, out MemoryRequirements requirements);
-            var memoryInfo = new MemoryAllocateInfo
-            {
-                SType = StructureType.MemoryAllocateInfo,
-                AllocationSize = requirements.Size,
-                MemoryTypeIndex = context.FindMemoryType(requirements.MemoryTypeBits, MemoryPropertyFlags.HostVisibleBit | MemoryPropertyFlags.HostCoherentBit, 0),
-            };
-            VkCheck.Ok(vk.AllocateMemory(context.Device, &memoryInfo, null, out ringMemory), "vkAllocateMemory (uniform ring)");
-            context.Objects.Created("VkDeviceMemory");
-            VkCheck.Ok(vk.BindBufferMemory(context.Device, ringBuffer, ringMemory, 0), "vkBindBufferMemory (uniform ring)");
-            void* pointer;
-            VkCheck.Ok(vk.MapMemory(context.Device, ringMemory, 0, Vk.WholeSize, 0, &pointer), "vkMapMemory (uniform ring)");
-            ring = (byte*)pointer;
-            pools.Add(CreateDescriptorPool());
+            var limits = context.Properties.Limits;
+            Uniforms = new UniformArena(context, (int)Math.Max(64ul, Math.Max(limits.MinUniformBufferOffsetAlignment, limits.MinStorageBufferOffsetAlignment)));
+            Sets = new DescriptorSetCache(context, Uniforms);
         }
 
         public GpuTimings Timings { get; } = new();
@@ -119,52 +90,28 @@ namespace Rivulet.Vulkan
 
         public long Submissions { get; private set; }
 
-        /// <summary>Room for <paramref name="bytes"/> of uniforms in this batch; returns the ring offset and where to write.</summary>
-        public byte* ReserveUniforms(int bytes, out int offset)
+        /// <summary>Persistent descriptor sets, one per command of a batch that binds them.</summary>
+        public DescriptorSetCache Sets { get; }
+
+        /// <summary>The uniform slots of those sets.</summary>
+        public UniformArena Uniforms { get; }
+
+        /// <summary>Submits the batch if it is full. Call before taking sets for a command, so they belong to the batch that records it.</summary>
+        public void EnsureRoomForCommand()
         {
-            int aligned = (bytes + ringAlignment - 1) / ringAlignment * ringAlignment;
-            if (ringOffset + aligned > RingBytes || commands >= MaxCommandsPerBatch)
+            if (commands >= MaxCommandsPerBatch)
                 WaitForPendingWork();
-            offset = ringOffset;
-            ringOffset += aligned;
-            return ring + offset;
         }
 
-        /// <summary>Records one dispatch. <paramref name="buffers"/> holds the kernel's storage buffers in slot order.</summary>
-        public void RecordDispatch(VulkanKernel kernel, VkBuffer[] buffers, VulkanRenderTarget[] images, int uniformOffset, int groupsX, int groupsY, int groupsZ,
+        /// <summary>Records one dispatch with its set (taken from <see cref="Sets"/> after <see cref="EnsureRoomForCommand"/>).</summary>
+        public void RecordDispatch(VulkanKernel kernel, DescriptorSet set, VulkanRenderTarget[] images, int groupsX, int groupsY, int groupsZ,
             VkBuffer indirect, ulong indirectOffset, string marker)
         {
-            // ReserveUniforms, always called just before, made room for this command in the batch.
             BeginCommand(kernel.Label, marker);
-            // Storage images: ordered after their last use (upload, draw, readback), in GENERAL layout; before the
-            // descriptor writes so the layout they record is the one the kernel sees.
+            // Storage images: ordered after their last use (upload, draw, readback), moved to the GENERAL layout
+            // that the set's descriptors name.
             for (int i = 0; i < images.Length; i++)
                 UseImage(images[i], ImageUse.Storage);
-
-            DescriptorSet set = AllocateSet(kernel.SetLayout);
-            int slots = kernel.Buffers.Length;
-            int writes = slots + images.Length + (kernel.UniformBinding >= 0 ? 1 : 0);
-            DescriptorBufferInfo* infos = stackalloc DescriptorBufferInfo[Math.Max(1, writes)];
-            DescriptorImageInfo* imageInfos = stackalloc DescriptorImageInfo[Math.Max(1, images.Length)];
-            WriteDescriptorSet* write = stackalloc WriteDescriptorSet[Math.Max(1, writes)];
-            for (int i = 0; i < slots; i++)
-            {
-                infos[i] = new DescriptorBufferInfo(buffers[i], 0, Vk.WholeSize);
-                write[i] = Write(set, kernel.Buffers[i].Info.Binding, DescriptorType.StorageBuffer, &infos[i], null);
-            }
-            for (int i = 0; i < images.Length; i++)
-            {
-                imageInfos[i] = new DescriptorImageInfo(default, images[i].View, ImageUse.Storage.Layout());
-                write[slots + i] = Write(set, kernel.Images[i].Info.Binding, DescriptorType.StorageImage, null, &imageInfos[i]);
-            }
-            if (kernel.UniformBinding >= 0)
-            {
-                int u = slots + images.Length;
-                infos[u] = new DescriptorBufferInfo(ringBuffer, (ulong)uniformOffset, (ulong)kernel.UniformBlockSize);
-                write[u] = Write(set, kernel.UniformBinding, DescriptorType.UniformBuffer, &infos[u], null);
-            }
-            vk.UpdateDescriptorSets(context.Device, (uint)writes, write, 0, null);
-
             vk.CmdBindPipeline(commandBuffer, PipelineBindPoint.Compute, kernel.Pipeline);
             vk.CmdBindDescriptorSets(commandBuffer, PipelineBindPoint.Compute, kernel.PipelineLayout, 0, 1, &set, 0, null);
             if (indirect.Handle != 0)
@@ -176,8 +123,7 @@ namespace Rivulet.Vulkan
 
         public void RecordCopy(VulkanBuffer source, VulkanBuffer destination, string marker)
         {
-            if (commands >= MaxCommandsPerBatch)
-                WaitForPendingWork();
+            EnsureRoomForCommand();
             BeginCommand("CopyBuffer", marker);
             var region = new BufferCopy(0, 0, (ulong)Math.Min(source.SizeInBytes, destination.SizeInBytes));
             vk.CmdCopyBuffer(commandBuffer, source.Handle, destination.Handle, 1, &region);
@@ -261,56 +207,9 @@ namespace Rivulet.Vulkan
             }
 
             VkCheck.Ok(vk.ResetCommandBuffer(commandBuffer, 0), "vkResetCommandBuffer");
-            for (int i = 0; i <= poolIndex && i < pools.Count; i++)
-                VkCheck.Ok(vk.ResetDescriptorPool(context.Device, pools[i], 0), "vkResetDescriptorPool");
-            poolIndex = 0;
-            ringOffset = 0;
+            Sets.EndBatch();
             commands = 0;
             recording = false;
-        }
-
-        DescriptorSet AllocateSet(DescriptorSetLayout layout)
-        {
-            while (true)
-            {
-                var info = new DescriptorSetAllocateInfo
-                {
-                    SType = StructureType.DescriptorSetAllocateInfo,
-                    DescriptorPool = pools[poolIndex],
-                    DescriptorSetCount = 1,
-                    PSetLayouts = &layout,
-                };
-                Result result = vk.AllocateDescriptorSets(context.Device, &info, out DescriptorSet set);
-                if (result == Result.Success)
-                    return set;
-                if (result != Result.ErrorOutOfPoolMemory && result != Result.ErrorFragmentedPool)
-                    VkCheck.Ok(result, "vkAllocateDescriptorSets");
-                poolIndex++;
-                if (poolIndex == pools.Count)
-                    pools.Add(CreateDescriptorPool());
-            }
-        }
-
-        DescriptorPool CreateDescriptorPool()
-        {
-            DescriptorPoolSize* sizes = stackalloc DescriptorPoolSize[5];
-            sizes[0] = new DescriptorPoolSize(DescriptorType.StorageBuffer, SetsPerPool * 8);
-            sizes[1] = new DescriptorPoolSize(DescriptorType.UniformBuffer, SetsPerPool);
-            // Textures and samplers of vertex/fragment stages (separate Texture2D and SamplerState, as Unity's HLSL).
-            sizes[2] = new DescriptorPoolSize(DescriptorType.SampledImage, SetsPerPool * 2);
-            sizes[3] = new DescriptorPoolSize(DescriptorType.Sampler, SetsPerPool * 2);
-            // Storage images of compute kernels (RWTexture2D: the rendering kernels).
-            sizes[4] = new DescriptorPoolSize(DescriptorType.StorageImage, SetsPerPool);
-            var info = new DescriptorPoolCreateInfo
-            {
-                SType = StructureType.DescriptorPoolCreateInfo,
-                MaxSets = SetsPerPool,
-                PoolSizeCount = 5,
-                PPoolSizes = sizes,
-            };
-            VkCheck.Ok(vk.CreateDescriptorPool(context.Device, &info, null, out DescriptorPool pool), "vkCreateDescriptorPool");
-            context.Objects.Created("VkDescriptorPool");
-            return pool;
         }
 
         public void Dispose()
@@ -320,17 +219,8 @@ namespace Rivulet.Vulkan
             if (recording)
                 WaitForPendingWork();
             vk.DeviceWaitIdle(context.Device);
-            foreach (DescriptorPool pool in pools)
-            {
-                vk.DestroyDescriptorPool(context.Device, pool, null);
-                context.Objects.Destroyed("VkDescriptorPool");
-            }
-            pools.Clear();
-            vk.UnmapMemory(context.Device, ringMemory);
-            vk.DestroyBuffer(context.Device, ringBuffer, null);
-            context.Objects.Destroyed("VkBuffer");
-            vk.FreeMemory(context.Device, ringMemory, null);
-            context.Objects.Destroyed("VkDeviceMemory");
+            Sets.Dispose();
+            Uniforms.Dispose();
             if (queryPool.Handle != 0)
             {
                 vk.DestroyQueryPool(context.Device, queryPool, null);

@@ -96,6 +96,14 @@ namespace Rivulet.Vulkan
                 System.Buffer.MemoryCopy(mapped + (long)bufferStart * Stride, (byte*)destination + (long)dataStart * Stride, (long)(data.Length - dataStart) * Stride, (long)count * Stride);
         }
 
+        /// <summary>Copies the first <paramref name="count"/> elements as the memory holds them now, without waiting (a readback whose batch has completed).</summary>
+        internal void ReadArrived<T>(T[] data, int count) where T : struct
+        {
+            CheckAccess(data, 0, 0, count, "a readback");
+            fixed (void* destination = &Unsafe.As<T, byte>(ref data[0]))
+                System.Buffer.MemoryCopy(mapped, destination, (long)data.Length * Stride, (long)count * Stride);
+        }
+
         void CheckAccess<T>(T[] data, int dataStart, int bufferStart, int count, string what) where T : struct
         {
             if (IsDisposed)

@@ -154,7 +154,14 @@ namespace Rivulet.Vulkan
                 images[i] = image;
             }
 
-            byte* block = device.Stream.ReserveUniforms(kernel.UniformBlockSize, out int offset);
+            CommandStream stream = device.Stream;
+            stream.EnsureRoomForCommand();
+            DescriptorResource[] resources = kernel.Resources;
+            for (int i = 0; i < handles.Length; i++)
+                resources[i] = new DescriptorResource((uint)kernel.Buffers[i].Info.Binding, Silk.NET.Vulkan.DescriptorType.StorageBuffer, handles[i].Handle);
+            for (int i = 0; i < images.Length; i++)
+                resources[handles.Length + i] = new DescriptorResource((uint)kernel.Images[i].Info.Binding, Silk.NET.Vulkan.DescriptorType.StorageImage, images[i].View.Handle, ImageUse.Storage.Layout());
+            Silk.NET.Vulkan.DescriptorSet set = stream.Sets.Acquire(kernel.SetLayout, resources, resources.Length, kernel.UniformBinding, kernel.UniformBlockSize, out byte* block);
             if (kernel.UniformBlockSize > 0)
                 new Span<byte>(block, kernel.UniformBlockSize).Clear();
             foreach (VulkanKernel.UniformSlot slot in kernel.Uniforms)
@@ -163,7 +170,7 @@ namespace Rivulet.Vulkan
                     throw new GpuException($"{Name}.{state.Name} uses uniform '{slot.Info.Name}' ({slot.Info.Type}) but it was never set; call {UniformValue.SetterFor(slot.Kind)} before Dispatch.");
                 WriteUniform(block + slot.Info.Offset, slot, value);
             }
-            device.Stream.RecordDispatch(kernel, handles, images, offset, x, y, z, indirect, indirectOffset, device.CurrentMarker);
+            stream.RecordDispatch(kernel, set, images, x, y, z, indirect, indirectOffset, device.CurrentMarker);
         }
 
         static void WriteUniform(byte* destination, VulkanKernel.UniformSlot slot, in UniformValue value) => UniformValue.Write(destination, slot, value);

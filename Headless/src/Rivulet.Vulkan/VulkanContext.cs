@@ -80,6 +80,7 @@ namespace Rivulet.Vulkan
                 QueueSupportsGraphics = FamilySupportsGraphics(QueueFamily);
                 Device = CreateDevice();
                 Objects.Created("VkDevice");
+                UniformBlocksAsStorageBuffers = options.UniformBlocksAsStorageBuffers ?? UniformInlining.Affects(DeviceName, Properties.DriverVersion);
                 Vk.GetDeviceQueue(Device, QueueFamily, 0, out Queue queue);
                 Queue = queue;
             }
@@ -112,6 +113,18 @@ namespace Rivulet.Vulkan
         public Queue Queue { get; }
 
         public ObjectTracker Objects { get; } = new();
+
+        /// <summary>Whether uniform blocks are bound as storage buffers on this device (see <see cref="UniformInlining"/>).</summary>
+        public bool UniformBlocksAsStorageBuffers { get; }
+
+        /// <summary>The descriptor type of a shader's uniform block ($Global) on this device.</summary>
+        public DescriptorType UniformBlockDescriptor => UniformBlocksAsStorageBuffers ? DescriptorType.StorageBuffer : DescriptorType.UniformBuffer;
+
+        /// <summary>
+        /// The driver's host allocations for this instance and device, counted through the allocation callbacks
+        /// given to vkCreateInstance and vkCreateDevice (the device's children use the device's callbacks).
+        /// </summary>
+        public HostAllocations HostAllocations { get; } = new();
 
         public ValidationLog Validation { get; } = new();
 
@@ -195,7 +208,10 @@ namespace Rivulet.Vulkan
                 if (options.Validation && options.SynchronizationValidation)
                     info.PNext = &features;
 
-                Result result = Vk.CreateInstance(&info, null, out Instance instance);
+                Result result;
+                Instance instance;
+                fixed (AllocationCallbacks* callbacks = &HostAllocations.Callbacks)
+                    result = Vk.CreateInstance(&info, callbacks, out instance);
                 if (result == Result.ErrorIncompatibleDriver)
                     throw new GpuException("No Vulkan driver is installed (vkCreateInstance: incompatible driver). On Debian: apt-get install mesa-vulkan-drivers (lavapipe).");
                 VkCheck.Ok(result, "vkCreateInstance");
@@ -306,7 +322,9 @@ namespace Rivulet.Vulkan
                 PQueueCreateInfos = &queueInfo,
                 PEnabledFeatures = &features,
             };
-            VkCheck.Ok(Vk.CreateDevice(PhysicalDevice, &info, null, out Device device), "vkCreateDevice");
+            Device device;
+            fixed (AllocationCallbacks* callbacks = &HostAllocations.Callbacks)
+                VkCheck.Ok(Vk.CreateDevice(PhysicalDevice, &info, callbacks, out device), "vkCreateDevice");
             return device;
         }
 
@@ -356,7 +374,8 @@ namespace Rivulet.Vulkan
             if (Device.Handle != 0)
             {
                 Vk.DeviceWaitIdle(Device);
-                Vk.DestroyDevice(Device, null);
+                fixed (AllocationCallbacks* callbacks = &HostAllocations.Callbacks)
+                    Vk.DestroyDevice(Device, callbacks);
                 Objects.Destroyed("VkDevice");
             }
             if (messenger.Handle != 0)
@@ -366,9 +385,11 @@ namespace Rivulet.Vulkan
             }
             if (Instance.Handle != 0)
             {
-                Vk.DestroyInstance(Instance, null);
+                fixed (AllocationCallbacks* callbacks = &HostAllocations.Callbacks)
+                    Vk.DestroyInstance(Instance, callbacks);
                 Objects.Destroyed("VkInstance");
             }
+            HostAllocations.Dispose();
             if (logHandle.IsAllocated)
                 logHandle.Free();
             GC.KeepAlive(callback);

@@ -132,6 +132,14 @@ namespace Rivulet.Vulkan
             return program;
         }
 
+        public IGpuReadback CreateReadback(IGpuBuffer source)
+        {
+            ThrowIfDisposed();
+            if (source is not VulkanBuffer buffer || buffer.IsDisposed)
+                throw new GpuException("CreateReadback needs a live buffer created by this Vulkan device.");
+            return new VulkanReadback(this, buffer);
+        }
+
         public void CopyBuffer(IGpuBuffer source, IGpuBuffer destination)
         {
             ThrowIfDisposed();
@@ -178,13 +186,27 @@ namespace Rivulet.Vulkan
 
         public void ResetDebugCounters() => DebugCountersBuffer?.SetData(counterZeros, 0, 0, DebugCounterSlots);
 
+        /// <summary>The module to hand the driver: as compiled, or with its uniform blocks made storage blocks on a lavapipe that inlines uniforms (<see cref="UniformInlining"/>).</summary>
+        internal byte[] ShaderCode(byte[] spirv) => Context.UniformBlocksAsStorageBuffers ? UniformInlining.UniformBlocksAsStorageBlocks(spirv) : spirv;
+
         internal VulkanKernel CreateKernel(KernelVariant variant) => new(Context, this, Compiler.Compile(variant));
 
         internal void Release(VulkanBuffer buffer)
         {
             Stream.WaitForPendingWork();
+            Stream.Sets.Forget(buffer.Handle.Handle);
             liveBuffers.Remove(buffer);
         }
+
+        /// <summary>Frees the persistent descriptor sets that name a handle about to be destroyed (a set layout, an image view).</summary>
+        internal void ForgetDescriptorSets(ulong handle)
+        {
+            Stream.WaitForPendingWork();
+            Stream.Sets.Forget(handle);
+        }
+
+        /// <summary>Descriptor sets the host has allocated since it opened; constant once a simulation's pattern repeats.</summary>
+        public long DescriptorSetsCreated => Stream.Sets.SetsCreated;
 
         void ThrowIfDisposed()
         {

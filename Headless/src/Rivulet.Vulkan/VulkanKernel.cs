@@ -15,6 +15,7 @@ namespace Rivulet.Vulkan
     public sealed unsafe class VulkanKernel : IDisposable
     {
         readonly VulkanContext context;
+        readonly VulkanGpuDevice device;
         ShaderModule module;
         DescriptorSetLayout setLayout;
         PipelineLayout pipelineLayout;
@@ -23,6 +24,7 @@ namespace Rivulet.Vulkan
         internal VulkanKernel(VulkanContext context, VulkanGpuDevice device, CompiledKernel compiled)
         {
             this.context = context;
+            this.device = device;
             Compiled = compiled;
             KernelReflection reflection = compiled.Reflection;
             Label = $"{compiled.Variant.Source.Name}.{compiled.Variant.Kernel.Name}";
@@ -37,6 +39,7 @@ namespace Rivulet.Vulkan
             Images = reflection.Textures.Select(t => new ImageSlot(t, device.PropertyToId(t.Name))).ToArray();
 
             Buffers = reflection.StorageBuffers.Select(b => new BufferSlot(b, device.PropertyToId(b.Name))).ToArray();
+            Resources = new DescriptorResource[Buffers.Length + Images.Length];
             if (reflection.Globals != null)
             {
                 // Only the members the kernel reads must be set; glslang keeps the file's other uniforms in the block too.
@@ -53,12 +56,13 @@ namespace Rivulet.Vulkan
             }
 
             Vk vk = context.Vk;
-            fixed (byte* code = compiled.Spirv)
+            byte[] spirv = device.ShaderCode(compiled.Spirv);
+            fixed (byte* code = spirv)
             {
                 var moduleInfo = new ShaderModuleCreateInfo
                 {
                     SType = StructureType.ShaderModuleCreateInfo,
-                    CodeSize = (nuint)compiled.Spirv.Length,
+                    CodeSize = (nuint)spirv.Length,
                     PCode = (uint*)code,
                 };
                 VkCheck.Ok(vk.CreateShaderModule(context.Device, &moduleInfo, null, out module), $"vkCreateShaderModule {Label}");
@@ -72,7 +76,7 @@ namespace Rivulet.Vulkan
             for (int i = 0; i < Images.Length; i++)
                 bindings[Buffers.Length + i] = new DescriptorSetLayoutBinding((uint)Images[i].Info.Binding, DescriptorType.StorageImage, 1, ShaderStageFlags.ComputeBit);
             if (UniformBinding >= 0)
-                bindings[^1] = new DescriptorSetLayoutBinding((uint)UniformBinding, DescriptorType.UniformBuffer, 1, ShaderStageFlags.ComputeBit);
+                bindings[^1] = new DescriptorSetLayoutBinding((uint)UniformBinding, context.UniformBlockDescriptor, 1, ShaderStageFlags.ComputeBit);
             fixed (DescriptorSetLayoutBinding* b = bindings)
             {
                 var layoutInfo = new DescriptorSetLayoutCreateInfo
@@ -141,9 +145,14 @@ namespace Rivulet.Vulkan
 
         internal int StorageBufferCount => Buffers.Length;
 
+        /// <summary>Scratch for the resources of one dispatch, in binding order: storage buffers, then storage images.</summary>
+        internal DescriptorResource[] Resources { get; }
+
         public void Dispose()
         {
             Vk vk = context.Vk;
+            if (setLayout.Handle != 0)
+                device.ForgetDescriptorSets(setLayout.Handle);
             if (pipeline.Handle != 0)
             {
                 vk.DestroyPipeline(context.Device, pipeline, null);

@@ -21,6 +21,13 @@ namespace Rivulet.Vulkan
         /// <summary>Leave out the barriers Unity puts between dependent dispatches. Only to prove validation catches the hazard.</summary>
         public bool OmitBarriers { get; init; }
 
+        /// <summary>
+        /// Bind uniform blocks ($Global) as read-only storage buffers, the host's way round lavapipe's uniform
+        /// inlining (<see cref="UniformInlining"/>). Null: on the devices that need it (lavapipe). False on lavapipe
+        /// brings the leak back, which the leak tests use to prove they can fail.
+        /// </summary>
+        public bool? UniformBlocksAsStorageBuffers { get; init; }
+
         /// <summary>Packages/com.rivulet.fluid; found by walking up from the executable when null.</summary>
         public string PackageRoot { get; init; }
 
@@ -32,7 +39,7 @@ namespace Rivulet.Vulkan
 
         /// <summary>
         /// RIVULET_VULKAN_DEVICE (device selector), RIVULET_VALIDATION=1, RIVULET_DEBUG_COUNTERS=1 and
-        /// RIVULET_GPU_TIMING=1 override the given defaults.
+        /// RIVULET_GPU_TIMING=1 and RIVULET_UNIFORMS_AS_STORAGE=0|1 override the given defaults.
         /// </summary>
         public static VulkanOptions FromEnvironment(VulkanOptions defaults = null)
         {
@@ -46,6 +53,8 @@ namespace Rivulet.Vulkan
                 options = options with { DebugCounters = counters };
             if (Flag("RIVULET_GPU_TIMING") is bool timing)
                 options = options with { Timing = timing };
+            if (Flag("RIVULET_UNIFORMS_AS_STORAGE") is bool storage)
+                options = options with { UniformBlocksAsStorageBuffers = storage };
             return options;
         }
 

@@ -1,4 +1,5 @@
 using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
 using Rivulet.Simulation;
 using UnityEditor;
 using UnityEngine;
@@ -7,17 +8,13 @@ namespace Rivulet.EditorTools
 {
     /// <summary>
     /// The Fluid Body inspector: the serialized fields as declared (headers, tooltips, ranges), then what the
-    /// simulation is doing (particles, GPU memory, last substeps), every problem as a message box (no compute,
-    /// too many particles for a buffer, the substep cap reached), and Reset / Pause / Step in Play mode.
+    /// simulation is doing (particles, GPU memory, last substeps, the last second's real-time fraction, solver
+    /// iterations, density error and clamped share), every problem as a message box (no compute, too many particles
+    /// for a buffer, the substep cap reached, solves at their cap), and Reset / Pause / Step in Play mode.
     /// </summary>
     [CustomEditor(typeof(FluidBody))]
     public sealed class FluidBodyEditor : Editor
     {
-        const double HealthInterval = 1.0;
-        double lastHealthRead;
-        SolverStatistics health;
-        bool hasHealth;
-
         public override void OnInspectorGUI()
         {
             var body = (FluidBody)target;
@@ -38,8 +35,8 @@ namespace Rivulet.EditorTools
                 EditorGUILayout.LabelField("Particle radius", $"{body.ParticleRadius * 1000f:F1} mm");
                 EditorGUILayout.LabelField("GPU memory", $"{body.GpuMemoryBytes / (1024f * 1024f):F1} MB");
                 EditorGUILayout.LabelField("Last frame", $"{body.LastStep.Substeps} substeps of {body.LastStep.TimeStep * 1000f:F2} ms");
-                if (body.LastStep.SubstepCapReached)
-                    EditorGUILayout.HelpBox("The substep cap was reached: the fluid runs slower than real time. Raise Max Substeps Per Frame, lower the quality, or raise the particle radius.", MessageType.Warning);
+                if (body.LastStep.SubstepCapReached && !body.LastStep.Stretched)
+                    EditorGUILayout.HelpBox("The substep cap was reached: the fluid runs slower than real time. Raise Max Substeps Per Frame, lower the quality, raise the particle radius, or use DFSPH with the Keep Real Time policy.", MessageType.Warning);
                 DrawHealth(body);
             }
             else if (!Application.isPlaying)
@@ -73,25 +70,30 @@ namespace Rivulet.EditorTools
         }
 
         /// <summary>
-        /// The solver's counters over the last second: reading them back stalls the GPU briefly, so it happens
-        /// only here, in the Editor, while this inspector is shown, at most once a second.
+        /// The solver's counters over the last second of play (FluidBody.Health, from the asynchronous statistics:
+        /// showing them never stalls the GPU) and a message box for each problem they show.
         /// </summary>
-        void DrawHealth(FluidBody body)
+        static void DrawHealth(FluidBody body)
         {
-            double now = EditorApplication.timeSinceStartup;
-            if (now - lastHealthRead >= HealthInterval)
-            {
-                lastHealthRead = now;
-                health = body.Solver.ReadStatistics();
-                hasHealth = true;
-            }
-            if (!hasHealth)
+            FluidHealth.Window health = body.Health.LastSecond;
+            if (!health.HasData)
                 return;
-            EditorGUILayout.LabelField("Last second", $"most neighbours {health.MaxNeighbours} / {body.Solver.NeighbourCapacity}, overflows {health.NeighbourOverflows}, escapes {health.Escapes}, NaN resets {health.Resets}");
-            if (health.NeighbourOverflows > 0)
-                EditorGUILayout.HelpBox($"{health.NeighbourOverflows} neighbour lists overflowed their capacity of {body.Solver.NeighbourCapacity} in the last second (densely sampled obstacles against walls, or strong compression): forces lose neighbours there. Lower the impact speeds, raise the quality, or keep obstacles off the walls.", MessageType.Warning);
-            if (health.Resets > 0)
-                EditorGUILayout.HelpBox($"{health.Resets} particles became NaN and were reset in the last second: the time step is too large for the forces. Lower the CFL number or the viscosity.", MessageType.Warning);
+            SolverStatistics stats = health.Statistics;
+            EditorGUILayout.LabelField("Real time", $"{health.RealTimeFractionMean:P0} of real time; substep cap reached in {health.FramesAtCap} of {health.Frames} frames");
+            if (body.Solver.Solver == PressureSolver.Dfsph && stats.Steps > 0)
+            {
+                EditorGUILayout.LabelField("Solver", $"{health.IterationsPerSubstep:F1} iterations per substep (most {stats.DivergenceIterationsMax} divergence, {stats.DensityIterationsMax} density)");
+                EditorGUILayout.LabelField("Density error", $"{stats.CompressionMean:P3} mean, {stats.CompressionMax:P2} most; clamped {health.ClampedShare:P2} of particle-steps");
+            }
+            EditorGUILayout.LabelField("Last second", $"most neighbours {stats.MaxNeighbours} / {body.Solver.NeighbourCapacity}, overflows {stats.NeighbourOverflows}, escapes {stats.Escapes}, NaN resets {stats.Resets}");
+            if (health.SolvesAtCap > 0)
+                EditorGUILayout.HelpBox($"{health.SolvesAtCap} pressure solves stopped at their iteration cap unconverged in the last second: the fluid compresses there. Raise Max Iterations, lower the step factor, or raise the tolerances.", MessageType.Warning);
+            if (health.ClampedShare > 0.01f)
+                EditorGUILayout.HelpBox($"{health.ClampedShare:P1} of particle-steps were clamped to keep real time: the flow is faster than the capped substeps allow. Raise Max Substeps Per Frame or the particle radius, or use the Accurate time policy.", MessageType.Info);
+            if (stats.NeighbourOverflows > 0)
+                EditorGUILayout.HelpBox($"{stats.NeighbourOverflows} neighbour lists overflowed their capacity of {body.Solver.NeighbourCapacity} in the last second (densely sampled obstacles against walls, or strong compression): forces lose neighbours there. Lower the impact speeds, raise the quality, or keep obstacles off the walls.", MessageType.Warning);
+            if (stats.Resets > 0)
+                EditorGUILayout.HelpBox($"{stats.Resets} particles became NaN and were reset in the last second: the time step is too large for the forces. Lower the step factor (DFSPH) or the CFL number (WCSPH), or the viscosity.", MessageType.Warning);
         }
     }
 }

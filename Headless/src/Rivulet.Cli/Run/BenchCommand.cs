@@ -7,30 +7,42 @@ using System.Linq;
 using System.Text.Json;
 using Rivulet.Cli.Scenes;
 using Rivulet.Core.Analysis;
+using Rivulet.Core.Setup;
 using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
 using Rivulet.Vulkan;
 
 namespace Rivulet.Cli.Run
 {
     /// <summary>
-    /// `rivulet bench`: for each particle count of a sweep, the explosion scene's substeps timed on the GPU
-    /// (timestamp queries per kernel) and on the wall clock, dispatches per substep, GPU memory per particle at
-    /// the start and the end, and the exponent of substep time against N fitted over the sweep.
+    /// `rivulet bench`: for each scene, particle count and solver, a stretch of flow simulated in 60 FPS frames with
+    /// the accurate policy (no frame cut short), timed on the GPU (timestamp queries per kernel) and on the wall
+    /// clock: milliseconds per simulated second (what a game pays for real time) beside milliseconds per substep,
+    /// substeps per simulated second, solver iterations and dispatches per substep, GPU memory per particle, and
+    /// for each scene and count the ratio of WCSPH's cost per simulated second to DFSPH's.
     /// </summary>
     public static class BenchCommand
     {
+        const float FrameTime = 1f / 60f;
+
         public static int Execute(string[] args, TextWriter output, TextWriter errors)
         {
             var options = new Options(args, 1);
-            string countsText = options.Text("--counts", "4096,8192,16384,32768");
-            int warmup = options.Int("--warmup", 10, 0, 10000);
-            int steps = options.Int("--substeps", 40, 1, 100000);
+            int[] counts = Counts(options.Text("--counts", "4096,16384"));
+            double seconds = options.Double("--seconds", 0.05, 0.001, 60);
             string device = options.Text("--device", "auto");
+            string[] scenes = options.Text("--scene", "explosion,dam-break").Split(',', StringSplitOptions.RemoveEmptyEntries);
+            foreach (string name in scenes)
+                RunnerScene.Create(name);   // an unknown scene fails before any device opens
+            PressureSolver[] solvers = options.Text("--solver", "dfsph,wcsph").Split(',', StringSplitOptions.RemoveEmptyEntries)
+                .Select(s => s switch
+                {
+                    "dfsph" => PressureSolver.Dfsph,
+                    "wcsph" => PressureSolver.Wcsph,
+                    _ => throw new UsageException($"--solver takes dfsph, wcsph or both (dfsph,wcsph), not '{s}'."),
+                }).ToArray();
             string outputFolder = Path.GetFullPath(options.Text("--out", Path.Combine("out", "bench")));
             options.ThrowIfUnused();
-            int[] counts = countsText.Split(',', StringSplitOptions.RemoveEmptyEntries).Select(c =>
-                int.TryParse(c, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n) && n >= 64 && n <= 4_000_000 ? n
-                    : throw new UsageException($"--counts takes comma-separated particle counts from 64 to 4000000 (got '{c}').")).ToArray();
             try
             {
                 Directory.CreateDirectory(outputFolder);
@@ -42,58 +54,99 @@ namespace Rivulet.Cli.Run
 
             var rows = new List<Dictionary<string, object>>();
             string deviceName = null;
-            output.WriteLine($"{"particles",10} {"ms/substep",11} {"GPU ms",8} {"Mparticle-substeps/s",21} {"dispatches",10} {"bytes/particle",14}");
-            foreach (int count in counts)
-            {
-                using var gpu = new VulkanGpuDevice(new VulkanOptions { Device = device, Timing = true });
-                deviceName = gpu.Capabilities.DeviceName;
-                var scene = new ExplosionScene();
-                FluidScene setup = scene.Build(count, 0);
-                using var solver = new FluidSolver(gpu, setup);
-                long startBytes = gpu.AllocatedBufferBytes;
-                for (int i = 0; i < warmup; i++)
-                    solver.Substep(solver.TimeStepLimit);
-                gpu.Flush();
-                gpu.Timings.Reset();
-                var clock = Stopwatch.StartNew();
-                for (int i = 0; i < steps; i++)
-                    solver.Substep(solver.TimeStepLimit);
-                gpu.Flush();
-                clock.Stop();
-                long endBytes = gpu.AllocatedBufferBytes;
-                double wall = clock.Elapsed.TotalMilliseconds / steps;
-                double gpuMs = gpu.Timings.TotalMilliseconds / steps;
-                double dispatches = (double)gpu.Timings.Dispatches / steps;
-                var kernels = gpu.Timings.Kernels.OrderByDescending(k => k.Value.TotalNanoseconds)
-                    .ToDictionary(k => k.Key, k => (object)new Dictionary<string, double> { ["ms_per_substep"] = k.Value.TotalMilliseconds / steps, ["calls_per_substep"] = (double)k.Value.Count / steps });
-                output.WriteLine($"{solver.ParticleCount,10} {wall,11:F2} {gpuMs,8:F2} {solver.ParticleCount / wall / 1000.0,21:F3} {dispatches,10:F0} {(double)endBytes / solver.ParticleCount,14:F0}");
-                foreach (var k in gpu.Timings.Kernels.OrderByDescending(k => k.Value.TotalNanoseconds).Take(6))
-                    output.WriteLine($"{"",10}   {k.Key,-36} {k.Value.TotalMilliseconds / steps,8:F3} ms  x{(double)k.Value.Count / steps:F0}");
-                rows.Add(new Dictionary<string, object>
+            output.WriteLine($"{"scene",-10} {"solver",-6} {"particles",9} {"ms/sim s",10} {"GPU ms/sim s",12} {"substeps/sim s",14} {"ms/substep",10} {"GPU ms",8} {"iter",5} {"dispatches",10} {"bytes/particle",14}");
+            foreach (string name in scenes)
+                foreach (int count in counts)
                 {
-                    ["particles"] = solver.ParticleCount,
-                    ["boundary_particles"] = solver.StaticBoundaryCount,
-                    ["ms_per_substep_wall"] = wall,
-                    ["ms_per_substep_gpu"] = gpuMs,
-                    ["particle_substeps_per_s"] = solver.ParticleCount / wall * 1000.0,
-                    ["dispatches_per_substep"] = dispatches,
-                    ["gpu_bytes_start"] = startBytes,
-                    ["gpu_bytes_end"] = endBytes,
-                    ["gpu_bytes_per_particle"] = (double)endBytes / solver.ParticleCount,
-                    ["kernels"] = kernels,
-                });
-            }
-            double? exponent = null;
-            if (rows.Count >= 2)
+                    var perSolver = new Dictionary<PressureSolver, double>();
+                    foreach (PressureSolver solverKind in solvers)
+                    {
+                        var row = RunOne(name, count, solverKind, seconds, device, output);
+                        deviceName = (string)row["device"];
+                        perSolver[solverKind] = (double)row["ms_per_simulated_s_wall"];
+                        rows.Add(row);
+                    }
+                    if (perSolver.Count == 2)
+                        output.WriteLine($"{"",10} WCSPH / DFSPH per simulated second: {perSolver[PressureSolver.Wcsph] / perSolver[PressureSolver.Dfsph]:F1}x");
+                }
+            foreach (var group in rows.GroupBy(r => ((string)r["scene"], (string)r["solver"])).Where(g => g.Count() >= 2))
             {
-                var (_, slope) = FlowMeasures.FitLine(rows.Select(r => Math.Log(Convert.ToDouble(r["particles"]))).ToArray(), rows.Select(r => Math.Log((double)r["ms_per_substep_wall"])).ToArray());
-                exponent = slope;
-                output.WriteLine($"substep time ~ N^{exponent:F2} over {rows.First()["particles"]}..{rows.Last()["particles"]} particles on {deviceName}");
+                var (_, slope) = FlowMeasures.FitLine(group.Select(r => Math.Log(Convert.ToDouble(r["particles"]))).ToArray(), group.Select(r => Math.Log((double)r["ms_per_substep_wall"])).ToArray());
+                output.WriteLine($"{group.Key.Item1} {group.Key.Item2}: substep time ~ N^{slope:F2}");
             }
-            var json = new Dictionary<string, object> { ["device"] = deviceName, ["substeps_timed"] = steps, ["warmup_substeps"] = warmup, ["exponent"] = exponent, ["runs"] = rows };
+            long peak = NativeHeap.ResidentMemory().Peak;
+            output.WriteLine($"peak resident memory {peak / 1048576.0:F0} MB on {deviceName}");
+            var json = new Dictionary<string, object> { ["device"] = deviceName, ["simulated_s_timed"] = seconds, ["frame_s"] = FrameTime, ["peak_resident_bytes"] = peak, ["runs"] = rows };
             File.WriteAllText(Path.Combine(outputFolder, "bench.json"), JsonSerializer.Serialize(json, new JsonSerializerOptions { WriteIndented = true }));
             output.WriteLine($"bench.json in {outputFolder}");
             return 0;
+        }
+
+        static int[] Counts(string text) => text.Split(',', StringSplitOptions.RemoveEmptyEntries).Select(c =>
+            int.TryParse(c, NumberStyles.Integer, CultureInfo.InvariantCulture, out int n) && n >= 64 && n <= 4_000_000 ? n
+                : throw new UsageException($"--counts takes comma-separated particle counts from 64 to 4000000 (got '{c}').")).ToArray();
+
+        /// <summary>One untimed frame (pipelines compile, the scene's source fires), then <paramref name="seconds"/> of frames timed.</summary>
+        static Dictionary<string, object> RunOne(string sceneName, int count, PressureSolver kind, double seconds, string device, TextWriter output)
+        {
+            using var gpu = new VulkanGpuDevice(new VulkanOptions { Device = device, Timing = true });
+            RunnerScene scene = RunnerScene.Create(sceneName);
+            scene.Solver = kind;
+            if (scene is ExplosionScene explosion)
+                explosion.ImpulseTime = 0;
+            FluidScene setup = scene.Build(count, 0);
+            setup.Parameters.MaxSubstepsPerFrame = 256;
+            using var solver = new FluidSolver(gpu, setup);
+            scene.AddObstacles(solver);
+            long startBytes = gpu.AllocatedBufferBytes;
+            scene.BeforeFrame(solver, solver.SimulatedTime);
+            solver.Advance(FrameTime);
+            gpu.Flush();
+            solver.ReadStatistics();
+            gpu.Timings.Reset();
+
+            var meter = new GameSpeedMeter(solver, QualityPresets.Medium.SubstepCap);
+            double start = solver.SimulatedTime;
+            long firstSubstep = solver.SubstepCount;
+            var clock = Stopwatch.StartNew();
+            while (solver.SimulatedTime - start < seconds - 1e-9)
+            {
+                scene.BeforeFrame(solver, solver.SimulatedTime);
+                meter.AddFrame(solver.Advance(FrameTime));
+                gpu.Flush();   // a frame's end, as a game's; the statistics copy arrives with it
+            }
+            clock.Stop();
+            meter.AddStatistics(solver.ReadStatistics());
+            double simulated = solver.SimulatedTime - start;
+            long substeps = solver.SubstepCount - firstSubstep;
+            double wall = clock.Elapsed.TotalMilliseconds, gpuMs = gpu.Timings.TotalMilliseconds;
+            long endBytes = gpu.AllocatedBufferBytes;
+            double dispatches = (double)gpu.Timings.Dispatches / substeps;
+            output.WriteLine($"{sceneName,-10} {kind.ToString().ToLowerInvariant(),-6} {solver.ParticleCount,9} {wall / simulated,10:F0} {gpuMs / simulated,12:F0} {substeps / simulated,14:F0} {wall / substeps,10:F2} {gpuMs / substeps,8:F2} {meter.IterationsPerSubstep,5:F1} {dispatches,10:F0} {(double)endBytes / solver.ParticleCount,14:F0}");
+            foreach (var k in gpu.Timings.Kernels.OrderByDescending(k => k.Value.TotalNanoseconds).Take(5))
+                output.WriteLine($"{"",18}   {k.Key,-36} {k.Value.TotalMilliseconds / substeps,8:F3} ms/substep  x{(double)k.Value.Count / substeps:F1}");
+            return new Dictionary<string, object>
+            {
+                ["device"] = gpu.Capabilities.DeviceName,
+                ["scene"] = sceneName,
+                ["solver"] = kind.ToString().ToLowerInvariant(),
+                ["particles"] = solver.ParticleCount,
+                ["boundary_particles"] = solver.StaticBoundaryCount,
+                ["simulated_s"] = simulated,
+                ["substeps"] = substeps,
+                ["ms_per_simulated_s_wall"] = wall / simulated,
+                ["ms_per_simulated_s_gpu"] = gpuMs / simulated,
+                ["ms_per_substep_wall"] = wall / substeps,
+                ["ms_per_substep_gpu"] = gpuMs / substeps,
+                ["particle_substeps_per_s"] = solver.ParticleCount * substeps / wall * 1000.0,
+                ["dispatches_per_substep"] = dispatches,
+                ["gpu_bytes_start"] = startBytes,
+                ["gpu_bytes_end"] = endBytes,
+                ["gpu_bytes_per_particle"] = (double)endBytes / solver.ParticleCount,
+                ["game_speed"] = RunCommand.GameSpeedJson(meter),
+                ["kernels"] = gpu.Timings.Kernels.OrderByDescending(k => k.Value.TotalNanoseconds).ToDictionary(k => k.Key,
+                    k => (object)new Dictionary<string, double> { ["ms_per_substep"] = k.Value.TotalMilliseconds / substeps, ["calls_per_substep"] = (double)k.Value.Count / substeps }),
+            };
         }
     }
 }

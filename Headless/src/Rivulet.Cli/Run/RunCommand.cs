@@ -11,8 +11,10 @@ using Rivulet.Cli.Rendering;
 using Rivulet.Cli.Scenes;
 using Rivulet.Core.Analysis;
 using Rivulet.Core.Gpu;
+using Rivulet.Core.Setup;
 using Rivulet.Core.Setup.Scenes;
 using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
 using Rivulet.Vulkan;
 
 namespace Rivulet.Cli.Run
@@ -25,7 +27,8 @@ namespace Rivulet.Cli.Run
     public static class RunCommand
     {
         public const string SnapshotColumns = "id,x,y,z,vx,vy,vz,density";
-        public const string SeriesColumns = "time,substeps,kinetic_energy,density_error_mean,density_error_max,neighbour_overflow,escaped,front";
+        public const string SeriesColumns = "time,substeps,kinetic_energy,density_error_mean,density_error_max,neighbour_overflow,escaped,front,"
+            + "frame_substeps,time_step,planned_time_step,realtime_fraction_60fps,divergence_iterations,density_iterations,solves_at_cap,clamped,compression_mean";
 
         public static int Execute(string[] args, TextWriter output, TextWriter errors)
         {
@@ -33,6 +36,8 @@ namespace Rivulet.Cli.Run
                 throw new UsageException($"'run' needs a scene: rivulet run <{string.Join("|", RunnerScene.Names)}> [options].");
             RunnerScene scene = RunnerScene.Create(args[1]);
             var options = new Options(args, 2);
+            scene.Solver = SolverOption(options);
+            TimePolicy policy = TimeOption(options);
             int particles = options.Int("--particles", 0, 1, 2_000_000);
             double radius = options.Double("--radius", 0, 1e-4, 1);
             if (particles > 0 && radius > 0)
@@ -53,26 +58,32 @@ namespace Rivulet.Cli.Run
                 throw new UsageException($"--render takes surface (the package's screen-space passes) or points (CPU sphere splats), not '{render}'.");
             options.ThrowIfUnused();
 
-            string staging = PrepareOutput(outputFolder);
-            try
-            {
-                var summary = Simulate(scene, particles, (float)radius, seconds, substeps, fps, device, seed, width, height, snapshotTimes, validation, render == "surface", staging, errors);
-                if (Directory.Exists(outputFolder))
-                    Directory.Delete(outputFolder, true);
-                Directory.Move(staging, outputFolder);
-                output.WriteLine($"{scene.Name}: {summary.Particles} particles, {summary.SimulatedSeconds:F3} s simulated in {summary.Substeps} substeps, {summary.WallSeconds:F1} s wall ({summary.SubstepsPerSecond:F0} substeps/s) on {summary.Device}");
-                foreach (string line in summary.Headlines)
-                    output.WriteLine("  " + line);
-                output.WriteLine($"outputs in {outputFolder}: frames/ ({summary.Frames} PNG), series.csv, summary.json, snapshots/{(scene is DamBreakScene ? ", front.png" : "")}");
-                return 0;
-            }
-            catch
-            {
-                if (Directory.Exists(staging))
-                    Directory.Delete(staging, true);
-                throw;
-            }
+            using var interruption = new Interruption();
+            using var staged = StagedOutput.Prepare(outputFolder, "frames", "snapshots");
+            var summary = Simulate(scene, particles, (float)radius, seconds, substeps, fps, device, seed, width, height, snapshotTimes, validation, render == "surface", staged.Folder, errors, interruption, policy);
+            staged.Commit();
+            output.WriteLine($"{scene.Name}: {summary.Particles} particles, {summary.SimulatedSeconds:F3} s simulated in {summary.Substeps} substeps, {summary.WallSeconds:F1} s wall ({summary.SubstepsPerSecond:F0} substeps/s) on {summary.Device}");
+            foreach (string line in summary.Headlines)
+                output.WriteLine("  " + line);
+            output.WriteLine($"outputs in {outputFolder}: frames/ ({summary.Frames} PNG), series.csv, summary.json, snapshots/{(scene is DamBreakScene ? ", front.png" : "")}");
+            return 0;
         }
+
+        /// <summary>--solver dfsph|wcsph (default wcsph, FluidParameters' default).</summary>
+        public static PressureSolver SolverOption(Options options) => options.Text("--solver", "wcsph") switch
+        {
+            "dfsph" => PressureSolver.Dfsph,
+            "wcsph" => PressureSolver.Wcsph,
+            string other => throw new UsageException($"--solver takes wcsph (weakly compressible, the default) or dfsph (divergence-free), not '{other}'."),
+        };
+
+        /// <summary>--time accurate|realtime (default accurate).</summary>
+        public static TimePolicy TimeOption(Options options) => options.Text("--time", "accurate") switch
+        {
+            "accurate" => TimePolicy.Accurate,
+            "realtime" => TimePolicy.KeepRealTime,
+            string other => throw new UsageException($"--time takes accurate (slow motion past the substep cap) or realtime (speeds clamped to keep real time), not '{other}'."),
+        };
 
         static double[] ParseTimes(string text, double seconds)
         {
@@ -88,26 +99,6 @@ namespace Rivulet.Cli.Run
             return times.OrderBy(t => t).ToArray();
         }
 
-        /// <summary>Checks the output folder's parent is writable and makes a fresh staging folder beside it.</summary>
-        static string PrepareOutput(string outputFolder)
-        {
-            string parent = Path.GetDirectoryName(outputFolder) ?? ".";
-            string staging = outputFolder + ".partial-" + Environment.ProcessId;
-            try
-            {
-                Directory.CreateDirectory(parent);
-                Directory.CreateDirectory(Path.Combine(staging, "frames"));
-                Directory.CreateDirectory(Path.Combine(staging, "snapshots"));
-                File.WriteAllText(Path.Combine(staging, ".probe"), "");
-                File.Delete(Path.Combine(staging, ".probe"));
-            }
-            catch (Exception e) when (e is IOException || e is UnauthorizedAccessException)
-            {
-                throw new UsageException($"cannot write to '{outputFolder}' ({e.Message}); choose a writable folder with --out.");
-            }
-            return staging;
-        }
-
         sealed class Summary
         {
             public string Device;
@@ -121,10 +112,11 @@ namespace Rivulet.Cli.Run
         }
 
         static Summary Simulate(RunnerScene scene, int particles, float radius, double seconds, int maxSubsteps, double fps, string device, int seed,
-            int width, int height, double[] snapshotTimes, bool validation, bool surfaceFrames, string folder, TextWriter errors)
+            int width, int height, double[] snapshotTimes, bool validation, bool surfaceFrames, string folder, TextWriter errors, Interruption interruption, TimePolicy policy)
         {
             FluidScene setup = scene.Build(particles, radius);
             setup.Parameters.MaxSubstepsPerFrame = maxSubsteps;
+            setup.Parameters.TimePolicy = policy;
             setup.Warning = message => errors.WriteLine("warning: " + message);
             if (seed != 0)
                 setup.FluidPositions = Jitter(setup.FluidPositions, setup.Parameters.Spacing * 0.02f, seed);
@@ -146,6 +138,8 @@ namespace Rivulet.Cli.Run
             var progress = new Progress(errors, seconds);
             int frame = 0, nextSnapshot = 0;
             double frameTime = 1.0 / fps;
+            var meter = new GameSpeedMeter(solver, QualityPresets.Medium.SubstepCap);
+            StepReport lastReport = default;
 
             void Record()
             {
@@ -155,6 +149,7 @@ namespace Rivulet.Cli.Run
                 totals.Escapes += stats.Escapes;
                 totals.Resets += stats.Resets;
                 totals.MaxNeighbours = Math.Max(totals.MaxNeighbours, stats.MaxNeighbours);
+                meter.AddStatistics(stats);
                 double kinetic = FlowMeasures.KineticEnergy(state, solver.ParticleCount, mass);
                 double meanError = 0, maxError = 0;
                 for (int i = 0; i < solver.ParticleCount; i++)
@@ -178,7 +173,9 @@ namespace Rivulet.Cli.Run
                     front = z.ToString("F4", CultureInfo.InvariantCulture);
                 }
                 series.Append(string.Create(CultureInfo.InvariantCulture,
-                    $"{solver.SimulatedTime:F5},{solver.SubstepCount},{kinetic:E5},{meanError:E5},{maxError:E5},{stats.NeighbourOverflows},{stats.Escapes},{front}\n"));
+                    $"{solver.SimulatedTime:F5},{solver.SubstepCount},{kinetic:E5},{meanError:E5},{maxError:E5},{stats.NeighbourOverflows},{stats.Escapes},{front},"
+                    + $"{lastReport.Substeps},{lastReport.TimeStep:E4},{lastReport.PlannedTimeStep:E4},{Math.Min(1.0, meter.SubstepCap * lastReport.PlannedTimeStep * GameSpeedMeter.GameFramesPerSecond):F4},"
+                    + $"{stats.DivergenceIterations},{stats.DensityIterations},{stats.DivergenceSolvesAtCap + stats.DensitySolvesAtCap},{stats.ClampedParticleSteps},{stats.CompressionMean:E4}\n"));
 
                 string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}";
                 int obstacleCount = solver.Obstacles.SampleCount;
@@ -202,7 +199,10 @@ namespace Rivulet.Cli.Run
             {
                 scene.BeforeFrame(solver, solver.SimulatedTime);
                 float step = (float)Math.Min(frameTime, seconds - solver.SimulatedTime);
-                solver.Advance(step);
+                var rep = solver.Advance(step);
+                meter.AddFrame(rep);
+                lastReport = rep;
+                interruption.ThrowIfRequested();
                 Record();
                 progress.Update(solver.SimulatedTime, solver.SubstepCount);
             }
@@ -240,10 +240,22 @@ namespace Rivulet.Cli.Run
                 ["escaped_particle_steps"] = totals.Escapes,
                 ["nan_resets"] = totals.Resets,
                 ["gpu_buffer_bytes"] = gpu.AllocatedBufferBytes,
+                ["peak_resident_bytes"] = NativeHeap.ResidentMemory().Peak,
+                ["driver_host_allocations_live"] = gpu.Context.HostAllocations.Live,
+                ["driver_host_bytes_live"] = gpu.Context.HostAllocations.LiveBytes,
+                ["solver"] = solver.Solver.ToString().ToLowerInvariant(),
+                ["time_policy"] = policy == TimePolicy.KeepRealTime ? "realtime" : "accurate",
+                ["game_speed"] = GameSpeedJson(meter),
                 ["series_columns"] = SeriesColumns,
                 ["snapshot_columns"] = SnapshotColumns,
                 ["seed"] = seed,
             };
+            summary.Headlines.Add(string.Create(CultureInfo.InvariantCulture,
+                $"{solver.Solver}: {meter.SubstepsPerSimulatedSecond:F0} substeps per simulated second; at 60 FPS under a cap of {meter.SubstepCap}: real-time fraction {meter.RealTimeFractionMean:P1} mean, {meter.RealTimeShare:P1} of frames in real time"));
+            if (solver.Solver == PressureSolver.Dfsph)
+                summary.Headlines.Add(string.Create(CultureInfo.InvariantCulture,
+                    $"iterations per substep {meter.DivergenceIterationsPerSubstep:F1} divergence (max {meter.DivergenceIterationsMax}) + {meter.DensityIterationsPerSubstep:F1} density (max {meter.DensityIterationsMax}), {meter.SolvesAtCap} solves at the cap; clamped {meter.ClampedShare:P3}; compression {meter.CompressionMean:P3} mean"));
+            summary.Headlines.Add($"peak resident memory {NativeHeap.ResidentMemory().Peak / 1048576.0:F0} MB");
             summary.Headlines.Add($"neighbour overflow {totals.NeighbourOverflows}, escaped {totals.Escapes}, NaN resets {totals.Resets}, most neighbours {totals.MaxNeighbours}/{solver.NeighbourCapacity}");
             if (scene is DamBreakScene && fronts.Count > 1)
             {
@@ -262,6 +274,24 @@ namespace Rivulet.Cli.Run
             File.WriteAllText(Path.Combine(folder, "summary.json"), JsonSerializer.Serialize(json, new JsonSerializerOptions { WriteIndented = true }));
             return summary;
         }
+
+        /// <summary>The game-speed measures of summary.json (issue "Water at game speed", item 7).</summary>
+        public static Dictionary<string, object> GameSpeedJson(GameSpeedMeter meter) => new()
+        {
+            ["substeps_per_simulated_s"] = meter.SubstepsPerSimulatedSecond,
+            ["substep_cap"] = meter.SubstepCap,
+            ["realtime_fraction_60fps_mean"] = meter.RealTimeFractionMean,
+            ["realtime_share_60fps"] = meter.RealTimeShare,
+            ["iterations_per_substep"] = meter.IterationsPerSubstep,
+            ["divergence_iterations_per_substep"] = meter.DivergenceIterationsPerSubstep,
+            ["divergence_iterations_max"] = meter.DivergenceIterationsMax,
+            ["density_iterations_per_substep"] = meter.DensityIterationsPerSubstep,
+            ["density_iterations_max"] = meter.DensityIterationsMax,
+            ["solves_at_cap"] = meter.SolvesAtCap,
+            ["neighbour_passes_per_simulated_s"] = meter.NeighbourPassesPerSimulatedSecond,
+            ["clamped_share"] = meter.ClampedShare,
+            ["compression_mean"] = meter.CompressionMean,
+        };
 
         static double Interpolate(List<(double T, double Z)> samples, double t)
         {

@@ -17,6 +17,9 @@ namespace Rivulet.Cli.Scenes
 
         public abstract string Name { get; }
 
+        /// <summary>The pressure solver the scene is built for (its rest spacing and boundary masses follow it).</summary>
+        public PressureSolver Solver { get; set; } = PressureSolver.Wcsph;
+
         public abstract int DefaultParticles { get; }
 
         public abstract double DefaultSeconds { get; }
@@ -50,18 +53,23 @@ namespace Rivulet.Cli.Scenes
         };
 
         /// <summary>The particle radius that gives about <paramref name="count"/> particles in <paramref name="volume"/> m^3 of fluid.</summary>
-        protected static float RadiusFor(int count, float volume) => QualityPresets.RadiusFor(volume, count);
+        protected float RadiusFor(int count, float volume) => QualityPresets.RadiusFor(volume, count, solver: Solver);
+
+        /// <summary>The default parameters with this scene's solver and radius.</summary>
+        protected FluidParameters Parameters(float radius) => new FluidParameters { ParticleRadius = radius, Solver = Solver };
     }
 
     /// <summary>The seed's first test: a cube of fluid in a larger box, an impulse fired inside it after it settles a moment.</summary>
     public sealed class ExplosionScene : RunnerScene
     {
         const float Side = 1f, FluidSide = 0.5f;
-        const double ImpulseTime = 0.15;
         bool fired;
         Vector3 centre;
 
         public override string Name => "explosion";
+
+        /// <summary>When the impulse fires (s): after the fluid settles a moment; the bench fires it at once.</summary>
+        public double ImpulseTime { get; set; } = 0.15;
 
         public override int DefaultParticles => 25000;
 
@@ -72,7 +80,7 @@ namespace Rivulet.Cli.Scenes
         public override FluidScene Build(int particles, float radius)
         {
             float r = particles > 0 ? RadiusFor(particles, FluidSide * FluidSide * FluidSide) : radius;
-            var parameters = new FluidParameters { ParticleRadius = r };
+            var parameters = Parameters(r);
             float rest = parameters.RestSpacing;
             var container = Bounds.FromMinMax(Vector3.Zero, new Vector3(Side, Side * 0.8f, Side));
             var fluid = Bounds.FromMinMax(new Vector3((Side - FluidSide) / 2, 0, (Side - FluidSide) / 2), new Vector3((Side + FluidSide) / 2, FluidSide, (Side + FluidSide) / 2));
@@ -85,7 +93,8 @@ namespace Rivulet.Cli.Scenes
             if (fired || time < ImpulseTime)
                 return;
             fired = true;
-            solver.ApplyImpulse(centre, 0.35f * FluidSide, 0.6f * solver.SpeedLimit);
+            // The seed's push, 0.6 of WCSPH's speed limit 0.3 c with c = 10 sqrt(2 g H): the same speed for either solver.
+            solver.ApplyImpulse(centre, 0.35f * FluidSide, 1.8f * MathF.Sqrt(2f * solver.Parameters.Gravity.Length() * FluidSide));
         }
     }
 
@@ -108,7 +117,7 @@ namespace Rivulet.Cli.Scenes
         public override FluidScene Build(int particles, float radius)
         {
             float r = particles > 0 ? RadiusFor(particles, Fluid.Volume) : radius;
-            var parameters = new FluidParameters { ParticleRadius = r };
+            var parameters = Parameters(r);
             float rest = parameters.RestSpacing;
             var container = Bounds.FromMinMax(Vector3.Zero, new Vector3(1.6f, 0.6f, 0.5f));
             return new FluidScene { Parameters = parameters, Container = container, FluidPositions = ParticlesFromBounds.Fill(Fluid, rest), FluidHeight = Fluid.Size.Y, MaxObstacles = 4, MaxObstacleSamples = 60000 };
@@ -159,7 +168,7 @@ namespace Rivulet.Cli.Scenes
             int across = particles > 0
                 ? Math.Max(4, (int)MathF.Round(MathF.Sqrt(particles / (2f * DamBreak.SlabLayers))))
                 : Math.Max(4, (int)MathF.Round(ColumnWidth / (2f * radius)));
-            return DamBreak.Create(ColumnWidth, across);
+            return DamBreak.Create(ColumnWidth, across, parameters: new FluidParameters { Solver = Solver });
         }
     }
 
@@ -178,7 +187,7 @@ namespace Rivulet.Cli.Scenes
             const float height = 0.4f;
             int layers = particles > 0 ? Math.Max(4, (int)MathF.Round(MathF.Cbrt(particles))) : Math.Max(4, (int)MathF.Round(height / (2f * radius)));
             int columns = particles > 0 ? Math.Max(3, (int)MathF.Round(MathF.Sqrt(particles / (float)layers))) : layers;
-            return HydrostaticTank.Create(height, layers, columns, columns);
+            return HydrostaticTank.Create(height, layers, columns, columns, new FluidParameters { Solver = Solver });
         }
     }
 }

@@ -14,9 +14,6 @@ namespace Rivulet.Vulkan
     /// </summary>
     sealed unsafe partial class CommandStream
     {
-        /// <summary>Alignment of uniform blocks in the ring; a draw reserves its two blocks together at this spacing.</summary>
-        public int UniformAlignment => ringAlignment;
-
         /// <summary>Zeroes a new target so that a draw that loads it sees defined contents.</summary>
         public void RecordImageClear(VulkanRenderTarget target)
         {
@@ -60,12 +57,11 @@ namespace Rivulet.Vulkan
         }
 
         /// <summary>
-        /// Records one draw. <see cref="ReserveUniforms"/>, called just before, made room for it in the batch and
-        /// returned <paramref name="uniformOffset"/>: the vertex block there, the fragment block
-        /// <paramref name="fragmentUniformDelta"/> bytes later. The program's stages hold the resolved handles.
+        /// Records one draw with its stages' sets (from <see cref="AcquireStageSet"/>, after
+        /// <see cref="EnsureRoomForCommand"/>).
         /// </summary>
         public void RecordDraw(VulkanGraphicsProgram program, Pipeline pipeline, RenderPass pass, Framebuffer framebuffer,
-            IReadOnlyList<VulkanRenderTarget> colour, VulkanRenderTarget depth, int uniformOffset, int fragmentUniformDelta,
+            IReadOnlyList<VulkanRenderTarget> colour, VulkanRenderTarget depth, DescriptorSet vertexSet, DescriptorSet fragmentSet,
             int vertexCount, int instanceCount, Vector4? clearColour, float? clearDepth, string marker)
         {
             BeginCommand(program.Name, marker);
@@ -77,9 +73,6 @@ namespace Rivulet.Vulkan
                 UseImage(colour[i], ImageUse.ColourAttachment);
             if (depth != null)
                 UseImage(depth, ImageUse.DepthAttachment);
-
-            DescriptorSet vertexSet = WriteStageSet(program.Vertex, uniformOffset);
-            DescriptorSet fragmentSet = WriteStageSet(program.Fragment, uniformOffset + fragmentUniformDelta);
 
             VulkanRenderTarget first = colour.Count > 0 ? colour[0] : depth;
             ClearValue* clears = stackalloc ClearValue[AttachmentLayout.MaxColourTargets + 1];
@@ -119,52 +112,25 @@ namespace Rivulet.Vulkan
                 UseImage(program.TextureAt(stage, i), ImageUse.Sampled);
         }
 
-        /// <summary>A descriptor set with the stage's buffers, uniform block, textures and samplers; none if it has no resources.</summary>
-        DescriptorSet WriteStageSet(GraphicsStage stage, int uniformOffset)
+        /// <summary>
+        /// The stage's set for this draw, with its buffers, textures and samplers as the program resolved them into
+        /// the stage's handle arrays, and where its uniform block is; none if the stage binds nothing.
+        /// </summary>
+        public DescriptorSet AcquireStageSet(GraphicsStage stage, out byte* uniformBlock)
         {
-            int count = stage.BindingCount;
-            if (count == 0)
+            uniformBlock = null;
+            if (stage.BindingCount == 0)
                 return default;
-            DescriptorSet set = AllocateSet(stage.SetLayout);
-            DescriptorBufferInfo* bufferInfos = stackalloc DescriptorBufferInfo[count];
-            DescriptorImageInfo* imageInfos = stackalloc DescriptorImageInfo[count];
-            WriteDescriptorSet* writes = stackalloc WriteDescriptorSet[count];
+            DescriptorResource[] resources = stage.Resources;
             int n = 0;
-            for (int i = 0; i < stage.Buffers.Length; i++, n++)
-            {
-                bufferInfos[n] = new DescriptorBufferInfo(stage.BufferHandles[i], 0, Vk.WholeSize);
-                writes[n] = Write(set, stage.Buffers[i].Info.Binding, DescriptorType.StorageBuffer, &bufferInfos[n], null);
-            }
-            if (stage.UniformBinding >= 0)
-            {
-                bufferInfos[n] = new DescriptorBufferInfo(ringBuffer, (ulong)uniformOffset, (ulong)stage.UniformBlockSize);
-                writes[n] = Write(set, stage.UniformBinding, DescriptorType.UniformBuffer, &bufferInfos[n], null);
-                n++;
-            }
-            for (int i = 0; i < stage.Textures.Length; i++, n++)
-            {
-                imageInfos[n] = new DescriptorImageInfo(default, stage.TextureViews[i], ImageUse.Sampled.Layout());
-                writes[n] = Write(set, stage.Textures[i].Info.Binding, DescriptorType.SampledImage, null, &imageInfos[n]);
-            }
-            for (int i = 0; i < stage.Samplers.Length; i++, n++)
-            {
-                imageInfos[n] = new DescriptorImageInfo(stage.SamplerHandles[i], default, ImageLayout.Undefined);
-                writes[n] = Write(set, stage.Samplers[i].Info.Binding, DescriptorType.Sampler, null, &imageInfos[n]);
-            }
-            vk.UpdateDescriptorSets(context.Device, (uint)n, writes, 0, null);
-            return set;
+            for (int i = 0; i < stage.Buffers.Length; i++)
+                resources[n++] = new DescriptorResource((uint)stage.Buffers[i].Info.Binding, DescriptorType.StorageBuffer, stage.BufferHandles[i].Handle);
+            for (int i = 0; i < stage.Textures.Length; i++)
+                resources[n++] = new DescriptorResource((uint)stage.Textures[i].Info.Binding, DescriptorType.SampledImage, stage.TextureViews[i].Handle, ImageUse.Sampled.Layout());
+            for (int i = 0; i < stage.Samplers.Length; i++)
+                resources[n++] = new DescriptorResource((uint)stage.Samplers[i].Info.Binding, DescriptorType.Sampler, stage.SamplerHandles[i].Handle);
+            return Sets.Acquire(stage.SetLayout, resources, n, stage.UniformBinding, stage.UniformBlockSize, out uniformBlock);
         }
-
-        static WriteDescriptorSet Write(DescriptorSet set, int binding, DescriptorType type, DescriptorBufferInfo* buffer, DescriptorImageInfo* image) => new()
-        {
-            SType = StructureType.WriteDescriptorSet,
-            DstSet = set,
-            DstBinding = (uint)binding,
-            DescriptorCount = 1,
-            DescriptorType = type,
-            PBufferInfo = buffer,
-            PImageInfo = image,
-        };
 
         /// <summary>
         /// Orders <paramref name="next"/> after the target's last use, with the layout change. Two reads in the
@@ -200,11 +166,5 @@ namespace Rivulet.Vulkan
             ImageOffset = new Offset3D(0, 0, 0),
             ImageExtent = new Extent3D((uint)target.Width, (uint)target.Height, 1),
         };
-
-        void EnsureRoomForCommand()
-        {
-            if (commands >= MaxCommandsPerBatch)
-                WaitForPendingWork();
-        }
     }
 }

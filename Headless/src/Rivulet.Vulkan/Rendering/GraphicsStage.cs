@@ -18,6 +18,7 @@ namespace Rivulet.Vulkan
     sealed unsafe class GraphicsStage : IDisposable
     {
         readonly VulkanContext context;
+        readonly VulkanGpuDevice device;
         ShaderModule module;
         DescriptorSetLayout setLayout;
 
@@ -25,6 +26,7 @@ namespace Rivulet.Vulkan
         public GraphicsStage(VulkanContext context, VulkanGpuDevice device, CompiledStage compiled, string programName, ISet<string> programTextures)
         {
             this.context = context;
+            this.device = device;
             Compiled = compiled;
             KernelReflection reflection = compiled.Reflection;
             Set = GraphicsBindingScheme.SetFor(compiled.Stage);
@@ -66,6 +68,7 @@ namespace Rivulet.Vulkan
             BufferHandles = new VkBuffer[Buffers.Length];
             TextureViews = new ImageView[Textures.Length];
             SamplerHandles = new Sampler[Samplers.Length];
+            Resources = new DescriptorResource[Buffers.Length + Textures.Length + Samplers.Length];
             ColourOutputs = reflection.Outputs.Where(o => o.Location >= 0).Select(o => o.Location).Distinct().OrderBy(l => l).ToArray();
 
             CreateModule();
@@ -115,12 +118,13 @@ namespace Rivulet.Vulkan
 
         void CreateModule()
         {
-            fixed (byte* code = Compiled.Spirv)
+            byte[] spirv = device.ShaderCode(Compiled.Spirv);
+            fixed (byte* code = spirv)
             {
                 var info = new ShaderModuleCreateInfo
                 {
                     SType = StructureType.ShaderModuleCreateInfo,
-                    CodeSize = (nuint)Compiled.Spirv.Length,
+                    CodeSize = (nuint)spirv.Length,
                     PCode = (uint*)code,
                 };
                 VkCheck.Ok(context.Vk.CreateShaderModule(context.Device, &info, null, out module), $"vkCreateShaderModule {Label}");
@@ -138,7 +142,7 @@ namespace Rivulet.Vulkan
             foreach (SamplerSlot slot in Samplers)
                 bindings.Add(new DescriptorSetLayoutBinding((uint)slot.Info.Binding, DescriptorType.Sampler, 1, Flags));
             if (UniformBinding >= 0)
-                bindings.Add(new DescriptorSetLayoutBinding((uint)UniformBinding, DescriptorType.UniformBuffer, 1, Flags));
+                bindings.Add(new DescriptorSetLayoutBinding((uint)UniformBinding, context.UniformBlockDescriptor, 1, Flags));
             DescriptorSetLayoutBinding[] array = bindings.ToArray();
             fixed (DescriptorSetLayoutBinding* b = array)
             {
@@ -153,10 +157,14 @@ namespace Rivulet.Vulkan
             context.Objects.Created("VkDescriptorSetLayout");
         }
 
+        /// <summary>Scratch for the resources of one draw's set: buffers, textures, samplers.</summary>
+        internal DescriptorResource[] Resources { get; }
+
         public void Dispose()
         {
             if (setLayout.Handle != 0)
             {
+                device.ForgetDescriptorSets(setLayout.Handle);
                 context.Vk.DestroyDescriptorSetLayout(context.Device, setLayout, null);
                 context.Objects.Destroyed("VkDescriptorSetLayout");
                 setLayout = default;

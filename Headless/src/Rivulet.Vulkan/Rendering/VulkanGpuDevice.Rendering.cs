@@ -87,13 +87,13 @@ namespace Rivulet.Vulkan
             Framebuffer framebuffer = RenderPasses.Framebuffer(layout, pass, colour, depthTarget);
             Pipeline pipeline = program.Pipeline(state, layout, pass);
 
-            // Both stages' $Global blocks in one reservation: a second one could flush the batch and reuse the first's bytes.
-            int alignment = Stream.UniformAlignment;
-            int vertexBytes = (program.Vertex.UniformBlockSize + alignment - 1) / alignment * alignment;
-            byte* block = Stream.ReserveUniforms(vertexBytes + program.Fragment.UniformBlockSize, out int offset);
-            program.WriteUniforms(program.Vertex, block);
-            program.WriteUniforms(program.Fragment, block + vertexBytes);
-            Stream.RecordDraw(program, pipeline, pass, framebuffer, colour, depthTarget, offset, vertexBytes,
+            // Room first: a submit between taking the two stages' sets would let a later command reuse them in this batch.
+            Stream.EnsureRoomForCommand();
+            DescriptorSet vertexSet = Stream.AcquireStageSet(program.Vertex, out byte* vertexUniforms);
+            DescriptorSet fragmentSet = Stream.AcquireStageSet(program.Fragment, out byte* fragmentUniforms);
+            program.WriteUniforms(program.Vertex, vertexUniforms);
+            program.WriteUniforms(program.Fragment, fragmentUniforms);
+            Stream.RecordDraw(program, pipeline, pass, framebuffer, colour, depthTarget, vertexSet, fragmentSet,
                 vertexCount, instanceCount, clearColour, clearDepth, CurrentMarker);
         }
 
@@ -164,6 +164,7 @@ namespace Rivulet.Vulkan
         internal void Release(VulkanRenderTarget target)
         {
             Stream.WaitForPendingWork();
+            Stream.Sets.Forget(target.View.Handle);
             liveTargets.Remove(target);
             renderPasses?.Forget(target);
         }

@@ -51,6 +51,9 @@ namespace Rivulet.Tests.Runner
         [TestCase(new[] { "run", "explosion", "--snapshots", "0.1,9" }, "--snapshots takes")]
         [TestCase(new[] { "run", "explosion", "--radius", "0.3" }, "particle")]
         [TestCase(new[] { "bench", "--counts", "4096,x" }, "--counts takes")]
+        [TestCase(new[] { "bench", "--solver", "sph" }, "--solver takes")]
+        [TestCase(new[] { "run", "dam-break", "--solver", "pbf" }, "--solver takes")]
+        [TestCase(new[] { "run", "dam-break", "--time", "fast" }, "--time takes")]
         [TestCase(new[] { "fly" }, "unknown command 'fly'")]
         public void BadInputGetsOneLineAndANonZeroExit(string[] args, string expected)
         {
@@ -133,17 +136,20 @@ namespace Rivulet.Tests.Runner
         }
 
         [Test]
-        public void BenchPrintsPerKernelTimingsAndWritesBenchJson()
+        public void BenchTimesBothSolversPerSimulatedSecondAndWritesBenchJson()
         {
-            var (code, output, errors) = Rivulet("bench", "--counts", "600,1200", "--warmup", "1", "--substeps", "2", "--out", scratch);
+            var (code, output, errors) = Rivulet("bench", "--counts", "600,1200", "--scene", "explosion", "--seconds", "0.005", "--out", scratch);
             Assert.That(code, Is.EqualTo(0), errors);
-            Assert.That(output, Does.Contain("ms/substep").And.Contain("Density").And.Contain("substep time ~ N^"));
+            Assert.That(output, Does.Contain("ms/sim s").And.Contain("ms/substep").And.Contain("Density").And.Contain("substep time ~ N^").And.Contain("WCSPH / DFSPH per simulated second"));
             using var bench = JsonDocument.Parse(File.ReadAllText(Path.Combine(scratch, "bench.json")));
             JsonElement[] runs = bench.RootElement.GetProperty("runs").EnumerateArray().ToArray();
-            Assert.That(runs, Has.Length.EqualTo(2));
-            Assert.That(double.IsFinite(bench.RootElement.GetProperty("exponent").GetDouble()));
+            Assert.That(runs, Has.Length.EqualTo(4), "two counts, two solvers");
+            Assert.That(runs.Select(r => r.GetProperty("solver").GetString()).Distinct(), Is.EquivalentTo(new[] { "dfsph", "wcsph" }));
             foreach (JsonElement run in runs)
             {
+                Assert.That(run.GetProperty("simulated_s").GetDouble(), Is.GreaterThanOrEqualTo(0.005 - 1e-6));
+                Assert.That(run.GetProperty("ms_per_simulated_s_wall").GetDouble(), Is.GreaterThan(0));
+                Assert.That(run.GetProperty("game_speed").GetProperty("substeps_per_simulated_s").GetDouble(), Is.GreaterThan(0));
                 Assert.That(run.GetProperty("gpu_bytes_end").GetInt64(), Is.EqualTo(run.GetProperty("gpu_bytes_start").GetInt64()), "no buffer grows");
                 Assert.That(run.GetProperty("dispatches_per_substep").GetDouble(), Is.GreaterThan(5));
                 var kernels = run.GetProperty("kernels").EnumerateObject().ToArray();

@@ -19,7 +19,9 @@ namespace Rivulet.Tests.Shaders
             string heaviest = string.Join(", ", kernels.Where(k => k.Kernel.Reflection.StorageBuffers.Count(b => b.Name != "_RivuletDebugCounters") == most).Select(k => k.Variant.ToString()));
             TestContext.WriteLine($"most storage buffers in one kernel: {most} ({heaviest})");
             Assert.That(most, Is.EqualTo(GpuRequirements.StorageBuffersPerKernel), heaviest);
-            Assert.That(kernels.Select(k => k.Kernel.Reflection.ThreadsPerGroup).Distinct(), Is.EqualTo(new[] { GpuRequirements.ThreadsPerGroup }));
+            // Per-particle kernels use the full group; bookkeeping kernels (a solve's arguments, clearing the statistics
+            // slots) fewer threads. None may need more than the requirement states.
+            Assert.That(kernels.Max(k => k.Kernel.Reflection.ThreadsPerGroup), Is.EqualTo(GpuRequirements.ThreadsPerGroup));
         }
     }
 }

@@ -18,6 +18,22 @@ float _SpeedOfSound;         // c
 float _BoundaryFriction;     // 1 - wall slip, for container walls
 float _PressureGradientScale;
 
+// Monaghan's artificial viscosity of an approaching pair ((v_i - v_j) . r / (r^2 + eps) = approach < 0), per unit
+// mass of the neighbour (times m_j or psi_b) along grad W: alpha c h approach / meanDensity; 0 when separating.
+float RvArtificialViscosity(float approach, float meanDensity)
+{
+    return approach < 0.0 ? _ArtificialViscosity * _SpeedOfSound * _SupportRadius * approach / meanDensity : 0.0;
+}
+
+// The laminar viscosity term alone, for the gradient of the scheme's kernel: friction f (1 - WallSlip for
+// container walls, 1 for obstacles) times the Morris term with the wall's no-slip factor.
+float3 RvBoundaryViscousTerm(float3 relativeVelocity, float3 r, float distanceSq, float3 gradient, BoundaryParticle b, float noSlip)
+{
+    float approach = dot(relativeVelocity, r) / (distanceSq + 0.01 * _SupportRadiusSq);
+    float friction = b.obstacle == RV_NO_OBSTACLE ? _BoundaryFriction : 1.0;
+    return friction * _ViscosityCoefficient * (b.psi / _RestDensity) * (noSlip * approach) * gradient;
+}
+
 // Adds the pair's terms to `acceleration` one by one (the order the kernels always summed them in, so results do
 // not move with floating-point reassociation). pressureTerm: P_i / rho_i^2 of the fluid particle (loop-invariant
 // for it); noSlip: the wall's Morris factor (1 for obstacles).
@@ -25,11 +41,9 @@ void RvAddBoundaryAcceleration(inout float3 acceleration, FluidParticle p, float
 {
     float3 gradient = RvSpikyGradient(r, sqrt(distanceSq));
     acceleration -= _PressureGradientScale * b.psi * (pressureTerm + RvPressure(b.density) / (b.density * b.density)) * gradient;
+    acceleration += RvBoundaryViscousTerm(p.velocity - b.velocity, r, distanceSq, gradient, b, noSlip);
     float approach = dot(p.velocity - b.velocity, r) / (distanceSq + 0.01 * _SupportRadiusSq);
-    float friction = b.obstacle == RV_NO_OBSTACLE ? _BoundaryFriction : 1.0;
-    acceleration += friction * _ViscosityCoefficient * (b.psi / _RestDensity) * (noSlip * approach) * gradient;
-    if (approach < 0.0)
-        acceleration += b.psi * (_ArtificialViscosity * _SpeedOfSound * _SupportRadius * approach / p.density) * gradient;
+    acceleration += b.psi * RvArtificialViscosity(approach, p.density) * gradient;
 }
 
 #endif

@@ -19,7 +19,7 @@ namespace Rivulet.Core.Boundaries
         /// layers (walls would repel); the sum Akinci's formula stands for is the continued lattice's:
         /// psi = rho0 / sum_lattice W, the same for every wall particle.
         /// </summary>
-        public static float ForLatticeWall(SmoothingKernel kernel, float spacing, float restDensity) => restDensity / kernel.LatticeSum(spacing);
+        public static float ForLatticeWall(IDensityKernel kernel, float spacing, float restDensity) => restDensity / KernelLattice.Sum(kernel, spacing);
 
         /// <summary>
         /// psi for each of <paramref name="positions"/>, which form one single-layer boundary (an obstacle's
@@ -29,7 +29,7 @@ namespace Rivulet.Core.Boundaries
         /// the whole half-space behind it (the next one is a support radius away), so unscaled, the sheet would
         /// count the half-space's mass several times and push the fluid off the surface.
         /// </summary>
-        public static float[] Compute(IReadOnlyList<Vector3> positions, SmoothingKernel kernel, float restDensity, float spacing)
+        public static float[] Compute(IReadOnlyList<Vector3> positions, IDensityKernel kernel, float restDensity, float spacing)
         {
             float[] sums = KernelSums(positions, kernel);
             float sheet = SheetSum(kernel, spacing);
@@ -41,13 +41,13 @@ namespace Rivulet.Core.Boundaries
         }
 
         /// <summary>sum_k W(|x_k|) over a flat square sheet of points at the given spacing (the sample itself included).</summary>
-        public static float SheetSum(SmoothingKernel kernel, float spacing)
+        public static float SheetSum(IDensityKernel kernel, float spacing)
         {
             int reach = (int)MathF.Ceiling(kernel.H / spacing);
             float sum = 0f;
             for (int x = -reach; x <= reach; x++)
                 for (int y = -reach; y <= reach; y++)
-                    sum += kernel.Poly6(spacing * spacing * (x * x + y * y));
+                    sum += kernel.W(spacing * spacing * (x * x + y * y));
             return sum;
         }
 
@@ -55,11 +55,11 @@ namespace Rivulet.Core.Boundaries
         /// Each boundary particle's density from its own boundary: sum_k psi_k W_bk over the points of the same
         /// boundary (itself included). The fluid's part is added on the GPU at every evaluation.
         /// </summary>
-        public static float[] BaseDensities(IReadOnlyList<Vector3> positions, IReadOnlyList<float> psi, SmoothingKernel kernel) =>
+        public static float[] BaseDensities(IReadOnlyList<Vector3> positions, IReadOnlyList<float> psi, IDensityKernel kernel) =>
             KernelSums(positions, kernel, psi);
 
         /// <summary>sum_k weight_k W_bk over the points of one boundary, for each point b (weights 1 when null).</summary>
-        static float[] KernelSums(IReadOnlyList<Vector3> positions, SmoothingKernel kernel, IReadOnlyList<float> weights = null)
+        static float[] KernelSums(IReadOnlyList<Vector3> positions, IDensityKernel kernel, IReadOnlyList<float> weights = null)
         {
             var sums = new float[positions.Count];
             if (positions.Count == 0)
@@ -83,7 +83,7 @@ namespace Rivulet.Core.Boundaries
                         for (int dx = -1; dx <= 1; dx++)
                             if (cells.TryGetValue((cx + dx, cy + dy, cz + dz), out var list))
                                 foreach (int k in list)
-                                    sum += (weights == null ? 1f : weights[k]) * kernel.Poly6(Vector3.DistanceSquared(positions[i], positions[k]));
+                                    sum += (weights == null ? 1f : weights[k]) * kernel.W(Vector3.DistanceSquared(positions[i], positions[k]));
                 sums[i] = sum;
             }
             return sums;

@@ -11,7 +11,8 @@ namespace Rivulet.Core.Gpu
             int maxComputeBuffersPerKernel,
             int maxVertexStageBuffers,
             long maxBufferBytes,
-            bool supportsIndirectDispatch)
+            bool supportsIndirectDispatch,
+            bool supportsAsyncReadback = true)
         {
             DeviceName = deviceName;
             SupportsCompute = supportsCompute;
@@ -21,6 +22,7 @@ namespace Rivulet.Core.Gpu
             MaxVertexStageBuffers = maxVertexStageBuffers;
             MaxBufferBytes = maxBufferBytes;
             SupportsIndirectDispatch = supportsIndirectDispatch;
+            SupportsAsyncReadback = supportsAsyncReadback;
         }
 
         public string DeviceName { get; }
@@ -41,6 +43,10 @@ namespace Rivulet.Core.Gpu
 
         public long MaxBufferBytes { get; }
 
+        /// <summary>Indirect dispatch (DFSPH's solves decide their own iteration counts with it).</summary>
         public bool SupportsIndirectDispatch { get; }
+
+        /// <summary>Asynchronous readback of buffers (the statistics that plan DFSPH's step arrive with it).</summary>
+        public bool SupportsAsyncReadback { get; }
     }
 }

@@ -18,8 +18,11 @@ namespace Rivulet.Core.Gpu
         /// </summary>
         public const int StorageBuffersPerKernel = 4;
 
-        /// <summary>Every way <paramref name="device"/> falls short, as one sentence each; empty when it can run the solver.</summary>
-        public static IReadOnlyList<string> Problems(GpuCapabilities device)
+        /// <summary>Every way <paramref name="device"/> falls short of the weakly compressible solver, as one sentence each.</summary>
+        public static IReadOnlyList<string> Problems(GpuCapabilities device) => Problems(device, Sph.PressureSolver.Wcsph);
+
+        /// <summary>Every way <paramref name="device"/> falls short of <paramref name="solver"/>, as one sentence each; empty when it can run it.</summary>
+        public static IReadOnlyList<string> Problems(GpuCapabilities device, Sph.PressureSolver solver)
         {
             var problems = new List<string>();
             if (!device.SupportsCompute)
@@ -31,6 +34,8 @@ namespace Rivulet.Core.Gpu
                 problems.Add($"{device.DeviceName} runs at most {device.MaxThreadsPerGroup} threads per compute group; the kernels use {ThreadsPerGroup}.");
             if (device.MaxComputeBuffersPerKernel < StorageBuffersPerKernel)
                 problems.Add($"{device.DeviceName} binds at most {device.MaxComputeBuffersPerKernel} storage buffers per compute kernel; the kernels need {StorageBuffersPerKernel}.");
+            if (solver == Sph.PressureSolver.Dfsph && !device.SupportsIndirectDispatch)
+                problems.Add($"{device.DeviceName} has no indirect dispatch, which the DFSPH solver iterates with; use the WCSPH solver on it.");
             return problems;
         }
     }

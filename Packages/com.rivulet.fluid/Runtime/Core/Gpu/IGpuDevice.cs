@@ -25,6 +25,9 @@ namespace Rivulet.Core.Gpu
         /// <summary>The compute program (one .compute file) with this name, compiled for this device.</summary>
         IComputeProgram LoadComputeProgram(string name);
 
+        /// <summary>An asynchronous copy of <paramref name="source"/> to the CPU, made once and requested as often as wanted.</summary>
+        IGpuReadback CreateReadback(IGpuBuffer source);
+
         /// <summary>Copies <paramref name="source"/> into <paramref name="destination"/> on the GPU, in dispatch order.</summary>
         void CopyBuffer(IGpuBuffer source, IGpuBuffer destination);
 

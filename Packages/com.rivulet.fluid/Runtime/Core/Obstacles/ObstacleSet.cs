@@ -21,10 +21,10 @@ namespace Rivulet.Core.Obstacles
         readonly bool[] used;
         readonly BoundaryParticle[] packed;
         readonly float spacing;
-        readonly SmoothingKernel kernel;
+        readonly IDensityKernel kernel;
         readonly float restDensity;
 
-        public ObstacleSet(int capacity, int sampleCapacity, float spacing, SmoothingKernel kernel, float restDensity)
+        public ObstacleSet(int capacity, int sampleCapacity, float spacing, IDensityKernel kernel, float restDensity)
         {
             Capacity = capacity;
             SampleCapacity = sampleCapacity;
@@ -74,7 +74,7 @@ namespace Rivulet.Core.Obstacles
                 extents = MeshSampler.Bounds(description.Vertices ?? Array.Empty<Vector3>()).HalfSize;
             List<Vector3> points = ObstacleSampler.Sample(description, spacing);
             float[] pointVolumes = BoundaryVolumes.Compute(points, kernel, restDensity, spacing);
-            return new PreparedObstacle(description.Shape, description.Friction, extents, spacing, kernel.H, restDensity,
+            return new PreparedObstacle(description.Shape, description.Friction, extents, spacing, kernel.H, kernel.Name, restDensity,
                 points, pointVolumes, BoundaryVolumes.BaseDensities(points, pointVolumes, kernel));
         }
 
@@ -83,10 +83,10 @@ namespace Rivulet.Core.Obstacles
         {
             if (prepared == null)
                 throw new ArgumentNullException(nameof(prepared));
-            if (prepared.Spacing != spacing || prepared.SupportRadius != kernel.H || prepared.RestDensity != restDensity)
+            if (prepared.Spacing != spacing || prepared.SupportRadius != kernel.H || prepared.Kernel != kernel.Name || prepared.RestDensity != restDensity)
                 throw new ArgumentException(
-                    $"The obstacle was prepared for spacing {prepared.Spacing} m, support radius {prepared.SupportRadius} m and rest density {prepared.RestDensity} kg/m^3, " +
-                    $"but this solver has {spacing} m, {kernel.H} m and {restDensity} kg/m^3; prepare it again.", nameof(prepared));
+                    $"The obstacle was prepared for spacing {prepared.Spacing} m, support radius {prepared.SupportRadius} m, the {prepared.Kernel} kernel and rest density {prepared.RestDensity} kg/m^3, " +
+                    $"but this solver has {spacing} m, {kernel.H} m, the {kernel.Name} kernel and {restDensity} kg/m^3; prepare it again.", nameof(prepared));
             if (!pose.IsFinite)
                 throw new ArgumentException("The obstacle pose must be finite, with a non-zero rotation.", nameof(pose));
             int slot = Array.IndexOf(used, false);

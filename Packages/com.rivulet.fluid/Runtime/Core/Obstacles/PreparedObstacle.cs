@@ -11,7 +11,7 @@ namespace Rivulet.Core.Obstacles
     /// </summary>
     public sealed class PreparedObstacle
     {
-        internal PreparedObstacle(ObstacleShape shape, float friction, Vector3 extents, float spacing, float supportRadius, float restDensity,
+        internal PreparedObstacle(ObstacleShape shape, float friction, Vector3 extents, float spacing, float supportRadius, string kernel, float restDensity,
             List<Vector3> points, float[] volumes, float[] baseDensities)
         {
             Shape = shape;
@@ -19,6 +19,7 @@ namespace Rivulet.Core.Obstacles
             Extents = extents;
             Spacing = spacing;
             SupportRadius = supportRadius;
+            Kernel = kernel;
             RestDensity = restDensity;
             PointList = points;
             Points = points.AsReadOnly();
@@ -34,11 +35,14 @@ namespace Rivulet.Core.Obstacles
         /// <summary>Half sizes the GPU uses for the shape (a mesh's bounding box).</summary>
         public Vector3 Extents { get; }
 
-        /// <summary>The particle spacing, support radius and rest density the samples were weighed for; a set with
-        /// any other refuses them.</summary>
+        /// <summary>The particle spacing, support radius, density kernel and rest density the samples were weighed
+        /// for; a set with any other refuses them.</summary>
         public float Spacing { get; }
 
         public float SupportRadius { get; }
+
+        /// <summary>The density kernel's name (<see cref="Sph.IDensityKernel.Name"/>).</summary>
+        public string Kernel { get; }
 
         public float RestDensity { get; }
 

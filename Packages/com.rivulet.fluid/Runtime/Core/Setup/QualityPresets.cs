@@ -24,16 +24,23 @@ namespace Rivulet.Core.Setup
     /// </summary>
     public readonly struct QualityPreset
     {
-        public QualityPreset(FluidQuality quality, int particleBudget)
+        public QualityPreset(FluidQuality quality, int particleBudget, int substepCap)
         {
             Quality = quality;
             ParticleBudget = particleBudget;
+            SubstepCap = substepCap;
         }
 
         public FluidQuality Quality { get; }
 
         /// <summary>Particles the initial fluid volume is cut into (the radius follows from the volume).</summary>
         public int ParticleBudget { get; }
+
+        /// <summary>
+        /// The default MaxSubstepsPerFrame: what a frame of a few milliseconds affords at the budget (8 on phones,
+        /// 16 on desktops). With DFSPH that is enough for real time in flowing scenes at 60 FPS.
+        /// </summary>
+        public int SubstepCap { get; }
     }
 
     /// <summary>
@@ -43,9 +50,9 @@ namespace Rivulet.Core.Setup
     /// </summary>
     public static class QualityPresets
     {
-        public static readonly QualityPreset Low = new QualityPreset(FluidQuality.Low, 8192);
-        public static readonly QualityPreset Medium = new QualityPreset(FluidQuality.Medium, 16384);
-        public static readonly QualityPreset High = new QualityPreset(FluidQuality.High, 65536);
+        public static readonly QualityPreset Low = new QualityPreset(FluidQuality.Low, 8192, 8);
+        public static readonly QualityPreset Medium = new QualityPreset(FluidQuality.Medium, 16384, 8);
+        public static readonly QualityPreset High = new QualityPreset(FluidQuality.High, 65536, 16);
 
         public static QualityPreset Get(FluidQuality quality) => quality switch
         {
@@ -72,14 +79,15 @@ namespace Rivulet.Core.Setup
         /// at the default support), so that lattice gets the volume per particle: rest spacing = cbrt(V / N). Sized
         /// on 2 r instead, a cube of n^3 particles filled n - 1 per side (the fill floors length / spacing). Every
         /// length of a fluid scales with r at a fixed support scale, so the rest spacing is r times that of unit radius.
+        /// The rest lattice is the solver's density kernel's (poly6 for WCSPH, the cubic spline for DFSPH).
         /// </summary>
-        public static float RadiusFor(float fluidVolume, int particles, float supportScale = 4f)
+        public static float RadiusFor(float fluidVolume, int particles, float supportScale = 4f, PressureSolver solver = PressureSolver.Wcsph)
         {
             if (!(fluidVolume > 0f) || float.IsInfinity(fluidVolume))
                 throw new ArgumentOutOfRangeException(nameof(fluidVolume), fluidVolume, "The fluid volume must be a positive number of cubic metres.");
             if (particles < 1)
                 throw new ArgumentOutOfRangeException(nameof(particles), particles, "At least one particle is needed.");
-            float unitRestSpacing = new FluidParameters { ParticleRadius = 1f, SupportScale = supportScale }.RestSpacing;
+            float unitRestSpacing = new FluidParameters { ParticleRadius = 1f, SupportScale = supportScale, Solver = solver }.RestSpacing;
             return MathF.Cbrt(fluidVolume / particles) / unitRestSpacing;
         }
     }

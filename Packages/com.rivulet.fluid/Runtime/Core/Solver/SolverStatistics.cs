@@ -1,8 +1,18 @@
 namespace Rivulet.Core.Solver
 {
-    /// <summary>Counters the GPU accumulated since the last read (Diagnostics.compute).</summary>
+    /// <summary>
+    /// Counters the GPU accumulated since they were last collected (Statistics.hlsl lays them out): per particle-step
+    /// events, the fastest speed, the density error of the fluid's state and the pressure solves' iterations. They
+    /// reach the CPU asynchronously once a frame (<see cref="FluidSolver.LatestStatistics"/>), or on demand with
+    /// the blocking <see cref="FluidSolver.ReadStatistics"/>.
+    /// </summary>
     public struct SolverStatistics
     {
+        public const int Slots = 16;
+
+        /// <summary>Fixed-point scale of the compression sum (Statistics.hlsl RV_COMPRESSION_SCALE).</summary>
+        public const float CompressionScale = 10000f;
+
         /// <summary>Particle-steps whose neighbour list overflowed its capacity (neighbours beyond it were ignored).</summary>
         public uint NeighbourOverflows;
 
@@ -18,6 +28,68 @@ namespace Rivulet.Core.Solver
         /// <summary>Substeps counted.</summary>
         public uint Steps;
 
-        public const int Slots = 8;
+        /// <summary>The largest speed a substep ended with, before DFSPH's clamp (m/s; DFSPH).</summary>
+        public float MaxSpeed;
+
+        /// <summary>Particle-steps whose speed was clamped to what the substep allowed (DFSPH's lambda d / dt).</summary>
+        public uint ClampedParticleSteps;
+
+        /// <summary>Particle-steps the compression figures cover (DFSPH).</summary>
+        public uint ParticleSteps;
+
+        /// <summary>Mean of max(rho / rho0 - 1, 0) over the particle-steps (DFSPH): the density error of the state, compression only.</summary>
+        public float CompressionMean;
+
+        /// <summary>The largest rho / rho0 - 1 of a particle (DFSPH).</summary>
+        public float CompressionMax;
+
+        /// <summary>Iterations of the divergence solves (DFSPH), summed; their maximum; solves that ended unconverged at the recorded cap.</summary>
+        public uint DivergenceIterations, DivergenceIterationsMax, DivergenceSolvesAtCap;
+
+        /// <summary>Iterations of the density solves (DFSPH), summed; their maximum; solves that ended unconverged at the recorded cap.</summary>
+        public uint DensityIterations, DensityIterationsMax, DensitySolvesAtCap;
+
+        /// <summary>The counters as the GPU lays them out.</summary>
+        public static SolverStatistics From(uint[] slots) => new SolverStatistics
+        {
+            NeighbourOverflows = slots[0],
+            MaxNeighbours = slots[1],
+            Escapes = slots[2],
+            Resets = slots[3],
+            Steps = slots[4],
+            MaxSpeed = System.BitConverter.Int32BitsToSingle((int)slots[5]),
+            ClampedParticleSteps = slots[6],
+            CompressionMean = slots[15] > 0 ? slots[7] / CompressionScale / slots[15] : 0f,
+            DivergenceIterations = slots[8],
+            DivergenceIterationsMax = slots[9],
+            DivergenceSolvesAtCap = slots[10],
+            DensityIterations = slots[11],
+            DensityIterationsMax = slots[12],
+            DensitySolvesAtCap = slots[13],
+            CompressionMax = slots[14] / 1e6f,
+            ParticleSteps = slots[15],
+        };
+
+        /// <summary>Adds <paramref name="later"/>'s counters to these (sums add, maxima take the larger).</summary>
+        public void Accumulate(in SolverStatistics later)
+        {
+            float compression = CompressionMean * ParticleSteps + later.CompressionMean * later.ParticleSteps;
+            NeighbourOverflows += later.NeighbourOverflows;
+            MaxNeighbours = System.Math.Max(MaxNeighbours, later.MaxNeighbours);
+            Escapes += later.Escapes;
+            Resets += later.Resets;
+            Steps += later.Steps;
+            MaxSpeed = System.Math.Max(MaxSpeed, later.MaxSpeed);
+            ClampedParticleSteps += later.ClampedParticleSteps;
+            ParticleSteps += later.ParticleSteps;
+            CompressionMean = ParticleSteps > 0 ? compression / ParticleSteps : 0f;
+            CompressionMax = System.Math.Max(CompressionMax, later.CompressionMax);
+            DivergenceIterations += later.DivergenceIterations;
+            DivergenceIterationsMax = System.Math.Max(DivergenceIterationsMax, later.DivergenceIterationsMax);
+            DivergenceSolvesAtCap += later.DivergenceSolvesAtCap;
+            DensityIterations += later.DensityIterations;
+            DensityIterationsMax = System.Math.Max(DensityIterationsMax, later.DensityIterationsMax);
+            DensitySolvesAtCap += later.DensitySolvesAtCap;
+        }
     }
 }

@@ -6,11 +6,19 @@ namespace Rivulet.Core.Sph
 {
     /// <summary>
     /// The physical and numerical parameters of a simulation, in SI units. Every value can be changed between
-    /// steps (live tuning) except <see cref="ParticleRadius"/> and <see cref="SupportScale"/>, which fix the
-    /// particle spacing and so the buffer sizes; changing those needs a new solver.
+    /// steps (live tuning) except <see cref="ParticleRadius"/>, <see cref="SupportScale"/> and <see cref="Solver"/>,
+    /// which fix the particle spacing, the kernels and so the buffer sizes; changing those needs a new solver.
     /// </summary>
     public sealed class FluidParameters
     {
+        /// <summary>
+        /// How pressure is computed: the seed's weakly compressible <see cref="PressureSolver.Wcsph"/> (default; the
+        /// step follows sound) or <see cref="PressureSolver.Dfsph"/> (the step follows the flow: 10-15x fewer
+        /// substeps). DFSPH is not yet the default: a resting tank does not come to rest with it (its column bounces
+        /// on the floor; see the repository README), while it matches the dam break, buoyancy and the moving box.
+        /// </summary>
+        public PressureSolver Solver { get; set; } = PressureSolver.Wcsph;
+
         /// <summary>Half the particle spacing (m). Spacing = 2 r; particle mass = rho0 spacing^3.</summary>
         public float ParticleRadius { get; set; } = 0.025f;
 
@@ -21,7 +29,47 @@ namespace Rivulet.Core.Sph
         public float RestDensity { get; set; } = 1000f;
 
         /// <summary>
-        /// Numerical speed of sound c (m/s) of the Tait equation. 0 picks 10 sqrt(2 g H) from the fluid's initial
+        /// DFSPH's CFL factor lambda: dt = lambda d / v_max with d the particle diameter, in (0, 1]. The default 0.4 is
+        /// SPlisHSPlasH's largest (its CFL factor 1 times its 0.4 d; its default factor 0.5 gives 0.2 d).
+        /// </summary>
+        public float CflFactor { get; set; } = 0.4f;
+
+        /// <summary>
+        /// DFSPH's density tolerance eta: the density solve stops once the mean of max(rho* - rho0, 0) / rho0 is at most
+        /// this (default 0.05%, as SPlisHSPlasH's example scenes; its default is 0.01%).
+        /// </summary>
+        public float DensityTolerance { get; set; } = 0.0005f;
+
+        /// <summary>
+        /// DFSPH's divergence tolerance eta_v: the divergence solve stops once the mean of max(D rho / Dt, 0) dt / rho0 is
+        /// at most this (default 0.1%, SPlisHSPlasH's).
+        /// </summary>
+        public float DivergenceTolerance { get; set; } = 0.001f;
+
+        /// <summary>Fewest iterations of DFSPH's density solve (SPlisHSPlasH: 2); the divergence solve runs one fewer, at least one.</summary>
+        public int MinIterations { get; set; } = 2;
+
+        /// <summary>Most iterations of each DFSPH solve (SPlisHSPlasH: 100); a solve that ends there unconverged is counted.</summary>
+        public int MaxIterations { get; set; } = 100;
+
+        /// <summary>
+        /// DFSPH's longest substep (s), default 0.01: a calm fluid takes 2 substeps per 60 FPS frame (SPlisHSPlasH caps
+        /// at 0.005). The shortest is <see cref="MinimumTimeStep"/>.
+        /// </summary>
+        public float MaxTimeStep { get; set; } = 0.01f;
+
+        /// <summary>DFSPH's shortest substep (s): a speed estimate gone wild cannot stall the simulation.</summary>
+        public const float MinimumTimeStep = 1e-5f;
+
+        /// <summary>
+        /// When a frame needs more than <see cref="MaxSubstepsPerFrame"/> substeps: <see cref="TimePolicy.Accurate"/>
+        /// (default for tools and tests: the fluid slows down) or <see cref="TimePolicy.KeepRealTime"/> (DFSPH only:
+        /// speeds are clamped to what the longer substep allows; the prefab's choice).
+        /// </summary>
+        public TimePolicy TimePolicy { get; set; } = TimePolicy.Accurate;
+
+        /// <summary>
+        /// Numerical speed of sound c (m/s) of the Tait equation (WCSPH). 0 picks 10 sqrt(2 g H) from the fluid's initial
         /// height H, the usual weakly-compressible choice (c >= 10 v_max keeps density errors near 1%).
         /// </summary>
         public float SpeedOfSound { get; set; }
@@ -83,8 +131,12 @@ namespace Rivulet.Core.Sph
 
         public float SupportRadius => SupportScale * ParticleRadius;
 
-        /// <summary>The lattice spacing at which the kernel sums to rho0 (SmoothingKernel.RestSpacing): where to place a fluid at rest.</summary>
-        public float RestSpacing => new SmoothingKernel(SupportRadius).RestSpacing(Spacing);
+        /// <summary>The lattice spacing at which the solver's density kernel sums to rho0 (<see cref="KernelLattice.RestSpacing"/>): where to place a fluid at rest.</summary>
+        public float RestSpacing => KernelLattice.RestSpacing(CreateDensityKernel(), Spacing);
+
+        /// <summary>The kernel the solver sums density with: poly6 for WCSPH, the cubic spline for DFSPH.</summary>
+        public IDensityKernel CreateDensityKernel() =>
+            Solver == PressureSolver.Wcsph ? new SmoothingKernel(SupportRadius) : new CubicSplineKernel(SupportRadius);
 
         public float ParticleMass => RestDensity * Spacing * Spacing * Spacing;
 
@@ -122,6 +174,24 @@ namespace Rivulet.Core.Sph
                 problems.Add($"SpeedLimitFraction must be in (0, 1] (got {SpeedLimitFraction}).");
             if (!(WallSlip >= 0f && WallSlip <= 1f))
                 problems.Add($"WallSlip must be between 0 and 1 (got {WallSlip}).");
+            if (!Enum.IsDefined(typeof(PressureSolver), Solver))
+                problems.Add($"Solver must be Dfsph or Wcsph (got {(int)Solver}).");
+            if (!Enum.IsDefined(typeof(TimePolicy), TimePolicy))
+                problems.Add($"TimePolicy must be Accurate or KeepRealTime (got {(int)TimePolicy}).");
+            if (!(CflFactor > 0f && CflFactor <= 1f))
+                problems.Add($"CflFactor must be in (0, 1] (got {CflFactor}): dt = CflFactor x particle diameter / v_max; 0.4 is the default.");
+            if (!(DensityTolerance > 0f && DensityTolerance < 0.1f))
+                problems.Add($"DensityTolerance must be a fraction in (0, 0.1) (got {DensityTolerance}); 0.0005 (0.05%) is the default.");
+            if (!(DivergenceTolerance > 0f && DivergenceTolerance < 0.1f))
+                problems.Add($"DivergenceTolerance must be a fraction in (0, 0.1) (got {DivergenceTolerance}); 0.001 (0.1%) is the default.");
+            if (MinIterations < 1)
+                problems.Add($"MinIterations must be at least 1 (got {MinIterations}); 2 is the default.");
+            if (MaxIterations < 1 || MaxIterations > 1000)
+                problems.Add($"MaxIterations must be 1 to 1000 (got {MaxIterations}); 100 is the default.");
+            if (MinIterations > MaxIterations)
+                problems.Add($"MinIterations ({MinIterations}) must not exceed MaxIterations ({MaxIterations}).");
+            if (!(MaxTimeStep >= MinimumTimeStep && MaxTimeStep <= 0.1f))
+                problems.Add($"MaxTimeStep must be between {MinimumTimeStep} and 0.1 s (got {MaxTimeStep}); 0.01 is the default.");
             return problems;
         }
 

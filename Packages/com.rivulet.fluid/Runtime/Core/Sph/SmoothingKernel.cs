@@ -8,7 +8,7 @@ namespace Rivulet.Core.Sph
     /// normalisation constants precomputed once. The GPU uses the same formulas (Shaders/Include/Sph.hlsl);
     /// these CPU twins exist for tests and setup (boundary volumes).
     /// </summary>
-    public sealed class SmoothingKernel
+    public sealed class SmoothingKernel : IDensityKernel
     {
         public SmoothingKernel(float supportRadius)
         {
@@ -21,6 +21,8 @@ namespace Rivulet.Core.Sph
             SpikyGradientConstant = (float)(-45.0 / (Math.PI * Math.Pow(h, 6)));
             ViscosityLaplacianConstant = (float)(45.0 / (Math.PI * Math.Pow(h, 6)));
         }
+
+        public string Name => "poly6";
 
         /// <summary>Support radius: W(r) = 0 for r >= H.</summary>
         public float H { get; }
@@ -45,6 +47,12 @@ namespace Rivulet.Core.Sph
             return Poly6Constant * d * d * d;
         }
 
+        /// <summary>The density kernel: poly6.</summary>
+        public float W(float distanceSquared) => Poly6(distanceSquared);
+
+        /// <summary>The pressure and viscosity gradient: spiky.</summary>
+        public Vector3 Gradient(Vector3 r) => SpikyGradient(r);
+
         /// <summary>Spiky gradient: grad W(r) = -45/(pi h^6) (h - r)^2 r/|r|, for r = x_i - x_j; zero at r = 0.</summary>
         public Vector3 SpikyGradient(Vector3 r)
         {
@@ -59,33 +67,13 @@ namespace Rivulet.Core.Sph
         /// sum_k W(|x_k|) over the points x_k of an infinite cubic lattice of the given spacing (1/m^3). At spacing
         /// h/2 it is 1.0098 / spacing^3: particles of mass rho0 spacing^3 on that lattice sum to 1.0098 rho0.
         /// </summary>
-        public float LatticeSum(float spacing)
-        {
-            if (!(spacing > 0f))
-                throw new ArgumentOutOfRangeException(nameof(spacing), spacing, "Spacing must be positive.");
-            int reach = (int)MathF.Ceiling(H / spacing);
-            double sum = 0;
-            for (int x = -reach; x <= reach; x++)
-                for (int y = -reach; y <= reach; y++)
-                    for (int z = -reach; z <= reach; z++)
-                        sum += Poly6(spacing * spacing * (x * x + y * y + z * z));
-            return (float)sum;
-        }
+        public float LatticeSum(float spacing) => KernelLattice.Sum(this, spacing);
 
         /// <summary>
         /// The lattice spacing at which particles of mass rho0 spacing^3 sum to exactly rho0: the spacing a fluid at
         /// rest settles to. Scenes place particles at it so they start at rest density; the mass is not changed.
         /// </summary>
-        public float RestSpacing(float spacing)
-        {
-            // Fixed point of s' = s' cbrt(rho(s') / rho0), rho(s') = rho0 spacing^3 LatticeSum(s'): the sum is not
-            // exactly proportional to 1/s'^3, so one step lands 0.05% off; a few converge to float precision.
-            float mass = spacing * spacing * spacing;
-            float rest = spacing;
-            for (int i = 0; i < 8; i++)
-                rest *= MathF.Cbrt(mass * LatticeSum(rest));
-            return rest;
-        }
+        public float RestSpacing(float spacing) => KernelLattice.RestSpacing(this, spacing);
 
         /// <summary>
         /// The factor that makes the finite-difference viscosity operator
@@ -95,28 +83,7 @@ namespace Rivulet.Core.Sph
         /// Poiseuille test then runs 66% too fast), so the sum is renormalised on the lattice: for u = (y^2, 0, 0)
         /// it must return d2u/dy2 = 2.
         /// </summary>
-        public float ViscousLaplacianCorrection(float spacing)
-        {
-            if (!(spacing > 0f))
-                throw new ArgumentOutOfRangeException(nameof(spacing), spacing, "Spacing must be positive.");
-            int reach = (int)MathF.Ceiling(H / spacing);
-            double volume = (double)spacing * spacing * spacing;
-            double estimate = 0;
-            for (int x = -reach; x <= reach; x++)
-                for (int y = -reach; y <= reach; y++)
-                    for (int z = -reach; z <= reach; z++)
-                    {
-                        // Particle i at the origin, j at spacing * (x, y, z): x_ij = -x_j, v_ij = (0 - y_j^2, 0, 0).
-                        var rij = new Vector3(-x, -y, -z) * spacing;
-                        float ySq = y * spacing * y * spacing;
-                        Vector3 gradient = SpikyGradient(rij);
-                        if (gradient == Vector3.Zero)
-                            continue;
-                        double approach = -ySq * rij.X / (rij.LengthSquared() + 0.01 * HSquared);
-                        estimate += volume * 10.0 * approach * gradient.X;
-                    }
-            return (float)(2.0 / estimate);
-        }
+        public float ViscousLaplacianCorrection(float spacing) => KernelLattice.ViscousLaplacianCorrection(this, spacing);
 
         /// <summary>
         /// The factor that makes the symmetric pressure-gradient sum exact for a linear pressure field on the rest
@@ -124,21 +91,7 @@ namespace Rivulet.Core.Sph
         /// With a support of two spacings the sum under-reads gradients by about 5% on the lattice (and more once the
         /// particles relax), so a fluid at rest would settle with a pressure slope steeper than rho0 g.
         /// </summary>
-        public float PressureGradientCorrection(float massSpacing, float latticeSpacing)
-        {
-            int reach = (int)MathF.Ceiling(H / latticeSpacing);
-            double volume = (double)massSpacing * massSpacing * massSpacing;
-            double gain = 0;
-            for (int x = -reach; x <= reach; x++)
-                for (int y = -reach; y <= reach; y++)
-                    for (int z = -reach; z <= reach; z++)
-                    {
-                        // P = y around particle i at the origin: -grad P / rho = -(1/rho0) sum_j V_j (P_i + P_j) / rho0 ... = sum_j V_j y_j dW/dy_i.
-                        var rij = new Vector3(-x, -y, -z) * latticeSpacing;
-                        gain += volume * y * latticeSpacing * SpikyGradient(rij).Y;
-                    }
-            return (float)(1.0 / gain);
-        }
+        public float PressureGradientCorrection(float massSpacing, float latticeSpacing) => KernelLattice.PressureGradientCorrection(this, massSpacing, latticeSpacing);
 
         /// <summary>Viscosity Laplacian: 45/(pi h^6) (h - r).</summary>
         public float ViscosityLaplacian(float distance) =>

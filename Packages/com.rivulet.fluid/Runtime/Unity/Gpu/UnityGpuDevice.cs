@@ -34,7 +34,8 @@ namespace Rivulet.Gpu
                 SystemInfo.maxComputeBufferInputsCompute,
                 SystemInfo.maxComputeBufferInputsVertex,
                 SystemInfo.maxGraphicsBufferSize,
-                SystemInfo.supportsIndirectArgumentsBuffer);
+                SystemInfo.supportsIndirectArgumentsBuffer,
+                SystemInfo.supportsAsyncGPUReadback);
         }
 
         public GpuCapabilities Capabilities { get; }
@@ -75,6 +76,14 @@ namespace Rivulet.Gpu
             program = new UnityComputeProgram(shader);
             programs.Add(name, program);
             return program;
+        }
+
+        public IGpuReadback CreateReadback(IGpuBuffer source)
+        {
+            ThrowIfDisposed();
+            if (!(source is UnityGpuBuffer buffer) || buffer.IsReleased)
+                throw new GpuException("CreateReadback needs a live buffer created by this device.");
+            return new UnityGpuReadback(buffer);
         }
 
         public void CopyBuffer(IGpuBuffer source, IGpuBuffer destination) =>

@@ -12,8 +12,9 @@ namespace Rivulet.Simulation
 {
     /// <summary>
     /// A body of SPH fluid simulated on the GPU: owns the core's <see cref="FluidSolver"/>, steps it every frame
-    /// in CFL-limited substeps (capped per frame), applies inspector changes live, and rebuilds cleanly when a
-    /// change needs new buffers (resolution, volume, periodic axes). Everything it allocates on the GPU is
+    /// in substeps planned from the flow (capped per frame, the time policy deciding beyond the cap), applies
+    /// inspector changes live, and rebuilds cleanly when a change needs new buffers (solver, resolution, volume,
+    /// periodic axes). Everything it allocates on the GPU is
     /// released on disable, on destroy and before a domain reload.
     /// </summary>
     [DisallowMultipleComponent]
@@ -61,42 +62,19 @@ namespace Rivulet.Simulation
         [SerializeField] float fillRatio = 0.3f;
 
         [Header("Fluid (live)")]
-        [Tooltip("Rest density rho0 in kg/m^3 (water: 1000).")]
-        [Min(1f)]
-        [SerializeField] float restDensity = 1000f;
+        [SerializeField] FluidMaterialSettings fluid = new FluidMaterialSettings();
 
-        [Tooltip("Kinematic viscosity in m^2/s (water: 1e-6; honey: ~1e-2).")]
-        [Range(0f, 0.05f)]
-        [SerializeField] float viscosity = 1e-6f;
-
-        [Tooltip("Monaghan artificial viscosity alpha: damps particle noise; below 0.05 the fluid never settles.")]
-        [Range(0f, 1f)]
-        [SerializeField] float artificialViscosity = 0.1f;
-
-        [Tooltip("Cohesion (Becker and Teschner 2007); 0 disables.")]
-        [Range(0f, 5f)]
-        [SerializeField] float surfaceTension = 0f;
-
-        [Tooltip("Velocity damping in 1/s; 0 is physical, a little gives calmer water.")]
-        [Range(0f, 10f)]
-        [SerializeField] float damping = 0f;
-
-        [Tooltip("Use Physics.gravity; otherwise the gravity below.")]
-        [SerializeField] bool useSceneGravity = true;
-
-        [SerializeField] Vector3 gravity = new Vector3(0f, -9.81f, 0f);
-
-        [Tooltip("Extra uniform acceleration (wind, shaking) in m/s^2.")]
-        [SerializeField] Vector3 externalAcceleration = default;
+        [Header("Solver")]
+        [SerializeField] FluidSolverSettings solverSettings = new FluidSolverSettings();
 
         [Header("Time stepping (live)")]
-        [Tooltip("Courant number of the CFL step dt = C h / (c + v_max); 0.2 is stable for long runs, 0.4 the limit.")]
+        [Tooltip("WCSPH only: Courant number of its acoustic step dt = C h / (c + v_max); 0.2 is stable for long runs, 0.4 the limit.")]
         [Range(0.05f, 0.4f)]
         [SerializeField] float cflNumber = 0.2f;
 
-        [Tooltip("Most substeps per frame; beyond it the fluid runs slower than real time rather than unstable.")]
-        [Range(1, 32)]
-        [SerializeField] int maxSubstepsPerFrame = 8;
+        [Tooltip("Most substeps per frame (0: the quality's cap, 8 on Low and Medium, 16 on High); beyond it the Time Policy decides.")]
+        [Range(0, 32)]
+        [SerializeField] int maxSubstepsPerFrame = 0;
 
         [Tooltip("Longest frame time simulated (s): a hitch does not turn into dozens of substeps.")]
         [Range(0.005f, 0.1f)]
@@ -154,6 +132,9 @@ namespace Rivulet.Simulation
         /// <summary>The last frame's stepping: substeps, dt, whether the cap was hit.</summary>
         public StepReport LastStep { get; private set; }
 
+        /// <summary>The solver's counters and the real-time fraction over the last second (from the asynchronous statistics).</summary>
+        public FluidHealth Health { get; } = new FluidHealth();
+
         /// <summary>Why the fluid is not running, as one actionable sentence; null when it runs.</summary>
         public string Problem => problem;
 
@@ -171,7 +152,7 @@ namespace Rivulet.Simulation
             {
                 if (volumeMode == VolumeMode.ParticleCount)
                     return particleCount;
-                float rest = new FluidParameters { ParticleRadius = ResolveRadius() }.RestSpacing;
+                float rest = new FluidParameters { ParticleRadius = ResolveRadius(), Solver = solverSettings.Solver }.RestSpacing;
                 return ParticlesFromBounds.CountAlong(fluidSize.x, rest) * ParticlesFromBounds.CountAlong(fluidSize.y, rest) * ParticlesFromBounds.CountAlong(fluidSize.z, rest);
             }
         }
@@ -240,6 +221,7 @@ namespace Rivulet.Simulation
                 pendingSteps--;
             BeforeStep?.Invoke(this, frameTime);
             LastStep = solver.Advance(frameTime);
+            Health.AddFrame(solver, LastStep, frameTime);
             device.CopyBuffer(solver.Particles, renderParticles);
         }
 
@@ -257,6 +239,7 @@ namespace Rivulet.Simulation
                 device.CopyBuffer(solver.Particles, renderParticles);
                 builtKey = StructuralKey();
                 parametersDirty = false;
+                Health.Clear();
                 SolverCreated?.Invoke(this);
             }
             catch (GpuException e)
@@ -342,41 +325,37 @@ namespace Rivulet.Simulation
             float volume = fluidSize.x * fluidSize.y * fluidSize.z;
             if (quality == FluidQuality.Custom || volumeMode == VolumeMode.ParticleCount || !(volume > 0f))
                 return customParticleRadius;
-            FluidQuality resolved = quality == FluidQuality.Auto
-                ? QualityPresets.ForDevice(SystemInfo.deviceType == DeviceType.Handheld, SystemInfo.graphicsMemorySize, SystemInfo.maxComputeWorkGroupSize)
-                : quality;
-            return QualityPresets.RadiusFor(volume, QualityPresets.Get(resolved).ParticleBudget);
+            return QualityPresets.RadiusFor(volume, QualityPresets.Get(ResolvedQuality()).ParticleBudget, solver: solverSettings.Solver);
         }
 
-        FluidParameters LiveParameters(float radius) => new FluidParameters
-        {
-            ParticleRadius = radius,
-            RestDensity = restDensity,
-            Viscosity = viscosity,
-            ArtificialViscosity = artificialViscosity,
-            SurfaceTension = surfaceTension,
-            Damping = damping,
-            Gravity = (useSceneGravity ? Physics.gravity : gravity).ToCore(),
-            ExternalAcceleration = externalAcceleration.ToCore(),
-            CflNumber = cflNumber,
-            MaxSubstepsPerFrame = maxSubstepsPerFrame,
-            WallSlip = boundary != null ? boundary.WallSlip : 1f,
-            PeriodicX = boundary != null && boundary.PeriodicX,
-            PeriodicY = boundary != null && boundary.PeriodicY,
-            PeriodicZ = boundary != null && boundary.PeriodicZ,
-        };
+        FluidQuality ResolvedQuality() => quality == FluidQuality.Auto
+            ? QualityPresets.ForDevice(SystemInfo.deviceType == DeviceType.Handheld, SystemInfo.graphicsMemorySize, SystemInfo.maxComputeWorkGroupSize)
+            : quality;
 
-        void ApplyLiveParameters()
+        /// <summary>The substep cap: as set, or the quality's (Medium's for Custom radii and particle counts).</summary>
+        int SubstepCap()
         {
-            parametersDirty = false;
-            try
+            if (maxSubstepsPerFrame > 0)
+                return maxSubstepsPerFrame;
+            FluidQuality resolved = ResolvedQuality();
+            return resolved == FluidQuality.Custom ? QualityPresets.Medium.SubstepCap : QualityPresets.Get(resolved).SubstepCap;
+        }
+
+        FluidParameters LiveParameters(float radius)
+        {
+            var parameters = new FluidParameters
             {
-                solver.SetParameters(LiveParameters(solver.ParticleRadius));
-            }
-            catch (FluidConfigurationException e)
-            {
-                Debug.LogWarning($"Rivulet: '{name}' kept its previous parameters: {e.Message}", this);
-            }
+                ParticleRadius = radius,
+                CflNumber = cflNumber,
+                MaxSubstepsPerFrame = SubstepCap(),
+                WallSlip = boundary != null ? boundary.WallSlip : 1f,
+                PeriodicX = boundary != null && boundary.PeriodicX,
+                PeriodicY = boundary != null && boundary.PeriodicY,
+                PeriodicZ = boundary != null && boundary.PeriodicZ,
+            };
+            fluid.ApplyTo(parameters);
+            solverSettings.ApplyTo(parameters);
+            return parameters;
         }
 
         /// <summary>A hash of everything that sizes the GPU buffers; when it changes the solver is rebuilt.</summary>
@@ -384,6 +363,7 @@ namespace Rivulet.Simulation
         {
             var hash = new HashCode();
             hash.Add((int)quality);   // enums as ints: Mono boxes enums in EqualityComparer
+            hash.Add((int)solverSettings.Solver);
             hash.Add(customParticleRadius);
             hash.Add((int)volumeMode);
             hash.Add(fluidOffset);
@@ -400,6 +380,19 @@ namespace Rivulet.Simulation
                 hash.Add(boundary.PeriodicZ);
             }
             return hash.ToHashCode();
+        }
+
+        void ApplyLiveParameters()
+        {
+            parametersDirty = false;
+            try
+            {
+                solver.SetParameters(LiveParameters(solver.ParticleRadius));
+            }
+            catch (FluidConfigurationException e)
+            {
+                Debug.LogWarning($"Rivulet: '{name}' kept its previous parameters: {e.Message}", this);
+            }
         }
     }
 }

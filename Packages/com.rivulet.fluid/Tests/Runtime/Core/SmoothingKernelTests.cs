@@ -61,10 +61,11 @@ namespace Rivulet.Tests
             Assert.That(parameters.ParticleMass * kernel.LatticeSum(kernel.RestSpacing(parameters.Spacing)), Is.EqualTo(parameters.RestDensity).Within(0.01).Percent, "the rest spacing sums to rho0 exactly");
         }
 
-        [Test]
-        public void TheGpuDensityOfAPeriodicLatticeEqualsTheCpuSum()
+        [TestCase(PressureSolver.Wcsph)]
+        [TestCase(PressureSolver.Dfsph)]
+        public void TheGpuDensityOfAPeriodicLatticeEqualsTheCpuSum(PressureSolver kind)
         {
-            var parameters = new FluidParameters { Gravity = Vector3.Zero, SpeedOfSound = 20f, PeriodicX = true, PeriodicY = true, PeriodicZ = true };
+            var parameters = new FluidParameters { Solver = kind, Gravity = Vector3.Zero, SpeedOfSound = 20f, PeriodicX = true, PeriodicY = true, PeriodicZ = true };
             float s = parameters.Spacing;
             int n = 8;
             var positions = new List<Vector3>();
@@ -77,8 +78,8 @@ namespace Rivulet.Tests
             solver.Substep(solver.TimeStepLimit);
             var particles = new FluidParticle[solver.ParticleCount];
             solver.ReadParticles(particles);
-            double expected = parameters.ParticleMass * new SmoothingKernel(parameters.SupportRadius).LatticeSum(s);
-            Assert.That(particles.Max(p => Math.Abs(p.Density - expected) / expected), Is.LessThan(1e-4), $"every density equals the CPU lattice sum {expected:F3}");
+            double expected = parameters.ParticleMass * KernelLattice.Sum(parameters.CreateDensityKernel(), s);
+            Assert.That(particles.Max(p => Math.Abs(p.Density - expected) / expected), Is.LessThan(1e-4), $"every density equals the CPU lattice sum {expected:F3} of the {parameters.CreateDensityKernel().Name}");
             TestGpu.AssertHealthy(Gpu);
         }
     }

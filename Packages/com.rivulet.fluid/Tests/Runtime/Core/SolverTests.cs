@@ -21,10 +21,12 @@ namespace Rivulet.Tests
     /// </summary>
     public sealed class SolverTests : GpuTest
     {
-        static FluidScene PeriodicBox(int n, float jitter, int seed = 1)
+        static FluidScene PeriodicBox(int n, float jitter, int seed = 1, PressureSolver solver = PressureSolver.Wcsph)
         {
-            var parameters = new FluidParameters { Gravity = Vector3.Zero, SpeedOfSound = 20f, PeriodicX = true, PeriodicY = true, PeriodicZ = true, Viscosity = 1e-4f };
-            float rest = new SmoothingKernel(parameters.SupportRadius).RestSpacing(parameters.Spacing) * 0.995f;
+            var parameters = new FluidParameters { Solver = solver, Gravity = Vector3.Zero, SpeedOfSound = 20f, PeriodicX = true, PeriodicY = true, PeriodicZ = true, Viscosity = 1e-4f };
+            // WCSPH starts slightly compressed (its pressure then acts from the first step); a full periodic box cannot
+            // expand, so DFSPH, which would hold it at rho0, starts exactly at rest spacing.
+            float rest = parameters.RestSpacing * (solver == PressureSolver.Wcsph ? 0.995f : 1f);
             var random = new Random(seed);
             var positions = new List<Vector3>();
             var velocities = new List<Vector3>();
@@ -38,52 +40,76 @@ namespace Rivulet.Tests
             return new FluidScene { Parameters = parameters, Container = Bounds.FromMinMax(Vector3.Zero, new Vector3(n * rest)), FluidPositions = positions, FluidVelocities = velocities, MaxObstacles = 1, MaxObstacleSamples = 1 };
         }
 
-        [Test]
-        public void PairForcesConserveMomentumAndParticles()
+        [TestCase(PressureSolver.Wcsph)]
+        [TestCase(PressureSolver.Dfsph)]
+        public void PairForcesConserveMomentumAndParticles(PressureSolver kind)
         {
-            FluidScene scene = PeriodicBox(8, 0.5f);
+            FluidScene scene = PeriodicBox(8, 0.5f, solver: kind);
             using var solver = new FluidSolver(Gpu, scene);
             var particles = new FluidParticle[solver.ParticleCount];
             float mass = solver.Parameters.ParticleMass;
             solver.ReadParticles(particles);
             Vector3 before = FlowMeasures.Momentum(particles, solver.ParticleCount, mass);
             double scale = particles.Sum(p => mass * p.Velocity.Length());
-            for (int i = 0; i < 200; i++)
-                solver.Substep(solver.TimeStepLimit);
+            // Frames as a game runs them: DFSPH plans its step from the speeds, so no particle reaches its speed clamp
+            // (which, acting on single particles, would not conserve momentum).
+            while (solver.SubstepCount < 200)
+                solver.Advance(1f / 240f);
             solver.ReadParticles(particles);
             Vector3 after = FlowMeasures.Momentum(particles, solver.ParticleCount, mass);
-            TestContext.WriteLine($"momentum {before} -> {after} (|p| sum {scale:E3})");
+            uint clamped = solver.ReadStatistics().ClampedParticleSteps;
+            TestContext.WriteLine($"{kind}: momentum {before} -> {after} (|p| sum {scale:E3}), {solver.SubstepCount} substeps, {clamped} clamped particle-steps");
+            Assert.That(clamped, Is.EqualTo(0u), "particle-steps clamped");
             Assert.That((after - before).Length() / scale, Is.LessThan(1e-4), "net momentum change relative to total |p|: pairwise forces cancel");
             Assert.That(particles.Select(p => p.Id).Distinct().Count(), Is.EqualTo(scene.FluidPositions.Count), "every particle keeps its identity");
             Assert.That(particles.All(p => float.IsFinite(p.Position.X) && float.IsFinite(p.Velocity.X)), Is.True);
             TestGpu.AssertHealthy(Gpu);
         }
 
-        [Test]
-        public void SteppingAllocatesNothingAndMakesNoBuffers()
+        /// <summary>
+        /// After construction, a frame (Advance, obstacle poses, an impulse, the statistics and obstacle-force reads)
+        /// creates no buffers and loads no programs, allocates no managed memory where the runtime can measure it,
+        /// and disposing the solver releases every buffer it made. Unity's Mono reports 0 from
+        /// GC.GetAllocatedBytesForCurrentThread whatever happens, so that check runs only on .NET (headless); in
+        /// Unity the play-mode tests measure allocation with the Profiler instead.
+        /// </summary>
+        [TestCase(PressureSolver.Wcsph)]
+        [TestCase(PressureSolver.Dfsph)]
+        public void SteppingAllocatesNothingMakesNoBuffersAndDisposeReleasesThemAll(PressureSolver kind)
         {
             var counting = new CountingGpuDevice(Gpu);
-            FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 8, tankLength: 3f);
+            FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 8, tankLength: 3f, new FluidParameters { Solver = kind });
             scene.MaxObstacles = 2;
             scene.MaxObstacleSamples = 2048;
-            using var solver = new FluidSolver(counting, scene);
+            var solver = new FluidSolver(counting, scene);
+            var forces = new ObstacleForce[scene.MaxObstacles];
             int handle = solver.AddObstacle(ObstacleDescription.Sphere(0.03f), ObstaclePose.At(new Vector3(0.2f, 0.05f, scene.Container.Center.Z)));
-            int buffers = counting.BuffersCreated, programs = counting.ProgramsLoaded;
             var pose = ObstaclePose.At(new Vector3(0.2f, 0.05f, scene.Container.Center.Z));
-            for (int i = 0; i < 10; i++)
-                solver.Advance(1f / 60f); // warm-up: first-use dictionary growth in the device
-            long allocated = GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 100; i++)
+            void Frame()
             {
                 pose.Position.X += 1e-4f;
                 solver.SetObstaclePose(handle, pose);
-                solver.Substep(solver.TimeStepLimit);
+                solver.ApplyImpulse(pose.Position, 0.05f, 0.1f);
+                solver.Advance(1f / 60f);
+                solver.ReadStatistics();
+                solver.ReadObstacleForces(forces);
             }
+            for (int i = 0; i < 10; i++)
+                Frame(); // warm-up: first-use dictionary growth in the device
+            int buffers = counting.BuffersCreated, programs = counting.ProgramsLoaded;
+            bool measurable = Type.GetType("Mono.Runtime") == null;
+            long allocated = GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < 30; i++)
+                Frame();
             long grown = GC.GetAllocatedBytesForCurrentThread() - allocated;
-            TestContext.WriteLine($"managed bytes allocated over 100 substeps: {grown}");
-            Assert.That(grown, Is.EqualTo(0), "managed allocation on the stepping path");
+            TestContext.WriteLine($"managed bytes allocated over 30 frames: {(measurable ? grown.ToString() : "not measurable on Mono")}; {counting.LiveBuffers} live buffers");
+            if (measurable)
+                Assert.That(grown, Is.EqualTo(0), "managed allocation on the stepping path");
             Assert.That(counting.BuffersCreated, Is.EqualTo(buffers), "buffers created after initialisation");
             Assert.That(counting.ProgramsLoaded, Is.EqualTo(programs), "programs loaded after initialisation");
+            Assert.That(counting.LiveBuffers, Is.GreaterThan(0));
+            solver.Dispose();
+            Assert.That(counting.LiveBuffers, Is.EqualTo(0), "buffers the solver did not release");
         }
 
         [Test]
@@ -200,8 +226,9 @@ namespace Rivulet.Tests
         [Test]
         public void ATimeStepAboveTheLimitIsClampedWithAWarningNamingIt()
         {
+            // WCSPH: its sound-bounded step is what makes a 1/60 s frame need more than the cap.
             var warnings = new List<string>();
-            FluidScene scene = DamBreak.Create(0.1f, 8, 3f);
+            FluidScene scene = DamBreak.Create(0.1f, 8, 3f, new FluidParameters { Solver = PressureSolver.Wcsph });
             scene.Parameters.TimeStep = 1f;
             scene.Warning = warnings.Add;
             using var solver = new FluidSolver(Gpu, scene);
@@ -235,8 +262,8 @@ namespace Rivulet.Tests
             // A dam-break column fills a fifth of its tank, so most wall particles have no fluid within h and the
             // boundary-density pass skips them (cells flagged by MarkCellsNearFluid). After a substep too short to
             // move anything, every wall particle's density must equal an independent sum over all fluid within h:
-            // rho_b = rho_b,own + sum_j m W_poly6(|x_b - x_j|), skipped or not.
-            FluidScene scene = DamBreak.Create(0.1f, 8, 5f);
+            // rho_b = rho_b,own + sum_j m W_poly6(|x_b - x_j|), skipped or not. (WCSPH's stage: DFSPH's walls need no density.)
+            FluidScene scene = DamBreak.Create(0.1f, 8, 5f, new FluidParameters { Solver = PressureSolver.Wcsph });
             using var solver = new FluidSolver(Gpu, scene);
             var particles = new FluidParticle[solver.ParticleCount];
             solver.ReadParticles(particles);

@@ -5,16 +5,23 @@ using Rivulet.Core.Geometry;
 using Rivulet.Core.Gpu;
 using Rivulet.Core.Setup.Scenes;
 using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
 
 namespace Rivulet.Tests
 {
-    /// <summary>The seed's sources: the impulse pushes particles radially away from its centre, the wave push moves a region's particles.</summary>
+    /// <summary>
+    /// The seed's sources: the impulse pushes particles radially away from its centre, the wave push moves a region's
+    /// particles. The sources are shared; how the fluid answers is the scheme's. After a substep of a hundredth of the
+    /// limit, WCSPH's sound has not reached beyond the region; DFSPH's pressure answers at once, everywhere
+    /// (incompressibility), so it shares the push with the fluid around and only the direction is checked there.
+    /// </summary>
     public sealed class SourceTests : GpuTest
     {
-        [Test]
-        public void AnImpulsePushesParticlesAwayFromItsCentre()
+        [TestCase(PressureSolver.Wcsph)]
+        [TestCase(PressureSolver.Dfsph)]
+        public void AnImpulsePushesParticlesAwayFromItsCentre(PressureSolver kind)
         {
-            FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 8, columnsZ: 8);
+            FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 8, columnsZ: 8, parameters: new FluidParameters { Solver = kind });
             using var solver = new FluidSolver(Gpu, scene);
             var centre = new Vector3(scene.Container.Center.X, 0.1f, scene.Container.Center.Z);
             solver.ApplyImpulse(centre, 0.08f, 2f);
@@ -26,13 +33,15 @@ namespace Rivulet.Tests
             Assert.That(near, Is.Not.Empty);
             Assert.That(near.All(p => Vector3.Dot(p.Velocity, p.Position - centre) > 0), Is.True, "outward");
             Assert.That(near.Average(p => p.Velocity.Length()), Is.GreaterThan(0.3), "about 2 m/s scaled by the falloff");
-            Assert.That(far.Max(p => p.Velocity.Length()), Is.LessThan(0.05), "untouched beyond the radius");
+            if (kind == PressureSolver.Wcsph)
+                Assert.That(far.Max(p => p.Velocity.Length()), Is.LessThan(0.05), "untouched beyond the radius");
         }
 
-        [Test]
-        public void AWavePushGivesARegionItsVelocity()
+        [TestCase(PressureSolver.Wcsph)]
+        [TestCase(PressureSolver.Dfsph)]
+        public void AWavePushGivesARegionItsVelocity(PressureSolver kind)
         {
-            FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 8, columnsZ: 8);
+            FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 8, columnsZ: 8, parameters: new FluidParameters { Solver = kind });
             using var solver = new FluidSolver(Gpu, scene);
             var region = Bounds.FromMinMax(Vector3.Zero, new Vector3(0.06f, 0.2f, 0.2f));
             solver.ApplyWave(region, new Vector3(1f, 0, 0));
@@ -41,8 +50,16 @@ namespace Rivulet.Tests
             solver.ReadParticles(particles);
             var inside = particles.Where(p => p.Position.X < 0.05f).ToArray();
             var outside = particles.Where(p => p.Position.X > 0.12f).ToArray();
-            Assert.That(inside.Average(p => p.Velocity.X), Is.EqualTo(1.0).Within(0.05));
-            Assert.That(outside.Max(p => p.Velocity.Length()), Is.LessThan(0.05));
+            if (kind == PressureSolver.Wcsph)
+            {
+                Assert.That(inside.Average(p => p.Velocity.X), Is.EqualTo(1.0).Within(0.05));
+                Assert.That(outside.Max(p => p.Velocity.Length()), Is.LessThan(0.05));
+            }
+            else
+            {
+                Assert.That(inside.Average(p => p.Velocity.X), Is.InRange(0.3, 1.0), "pushed along, sharing the push with the fluid ahead");
+                Assert.That(outside.Average(p => p.Velocity.X), Is.GreaterThan(0.0), "the fluid ahead moves with it");
+            }
         }
     }
 }

@@ -13,7 +13,12 @@ namespace Rivulet.Core.Setup.Scenes
     /// </summary>
     public static class DamBreak
     {
+        /// <summary>Layers of the periodic slab at least: 6, or as many as make it 3 support radii thick.</summary>
         public const int SlabLayers = 6;
+
+        /// <summary>The slab's layers for <paramref name="parameters"/>: at least <see cref="SlabLayers"/>, and 3 support radii (the periodic grid's minimum).</summary>
+        public static int LayersFor(FluidParameters parameters) =>
+            Math.Max(SlabLayers, (int)MathF.Ceiling(3f * parameters.SupportRadius / parameters.RestSpacing));
 
         /// <param name="columnWidth">a (m).</param>
         /// <param name="particlesAcross">particles across a; the column is twice as many high.</param>
@@ -27,13 +32,14 @@ namespace Rivulet.Core.Setup.Scenes
             p.ParticleRadius = spacing / 2f;
             p.PeriodicZ = true;
             float rest = p.RestSpacing;
+            int layers = LayersFor(p);
             int across = (int)MathF.Round(columnWidth / rest), up = (int)MathF.Round(2f * columnWidth / rest);
-            var positions = new List<Vector3>(across * up * SlabLayers);
-            for (int k = 0; k < SlabLayers; k++)
+            var positions = new List<Vector3>(across * up * layers);
+            for (int k = 0; k < layers; k++)
                 for (int j = 0; j < up; j++)
                     for (int i = 0; i < across; i++)
                         positions.Add(new Vector3((i + 0.5f) * rest, (j + 0.5f) * rest, (k + 0.5f) * rest));
-            var container = Bounds.FromMinMax(Vector3.Zero, new Vector3(tankLength * columnWidth, 2.5f * columnWidth, SlabLayers * rest));
+            var container = Bounds.FromMinMax(Vector3.Zero, new Vector3(tankLength * columnWidth, 2.5f * columnWidth, layers * rest));
             return new FluidScene
             {
                 Parameters = p,

@@ -8,8 +8,9 @@ using Rivulet.Core.Sph;
 namespace Rivulet.Core.Setup.Scenes
 {
     /// <summary>
-    /// A column of water of height H at rest in a closed tank, started in hydrostatic equilibrium: layers are
-    /// placed so that the Tait density follows p(y) = rho0 g (H - y), i.e. rho(y) = rho0 (1 + rho0 g (H - y) / B)^(1/7).
+    /// A column of water of height H at rest in a closed tank, started in hydrostatic equilibrium. For the weakly
+    /// compressible solver the layers are placed so that the Tait density follows p(y) = rho0 g (H - y), i.e.
+    /// rho(y) = rho0 (1 + rho0 g (H - y) / B)^(1/7); for DFSPH, whose fluid is incompressible, all at the rest spacing.
     /// </summary>
     public static class HydrostaticTank
     {
@@ -22,8 +23,9 @@ namespace Rivulet.Core.Setup.Scenes
             var p = parameters?.Clone() ?? new FluidParameters();
             p.ParticleRadius = spacing / 2f;
             float g = p.Gravity.Length();
-            float c = FluidSolver.ResolveSpeedOfSound(p, height);
-            float stiffness = TaitEquation.Stiffness(p.RestDensity, c);
+            bool compressible = p.Solver == PressureSolver.Wcsph;
+            float c = compressible ? FluidSolver.ResolveSpeedOfSound(p, height) : 0f;
+            float stiffness = compressible ? TaitEquation.Stiffness(p.RestDensity, c) : 0f;
 
             // Stack layers from the floor at the rest spacing (where the lattice sums to rho0), each layer as thick as
             // its particles' volume at the local hydrostatic density.
@@ -34,7 +36,7 @@ namespace Rivulet.Core.Setup.Scenes
             for (int k = 0; k < layers; k++)
             {
                 float depthGuess = height - (y + spacing / 2f);
-                float density = TaitEquation.Density(p.RestDensity * g * depthGuess, p.RestDensity, stiffness);
+                float density = compressible ? TaitEquation.Density(p.RestDensity * g * depthGuess, p.RestDensity, stiffness) : p.RestDensity;
                 float thickness = rest * p.RestDensity / density;
                 layerCenters.Add(y + thickness / 2f);
                 y += thickness;

@@ -14,15 +14,16 @@ namespace Rivulet.Core.Setup.Scenes
     /// </summary>
     public static class PoiseuilleChannel
     {
-        public const int PeriodicLayers = 6;
+        public const int PeriodicLayers = 7;
 
-        public static FluidScene Create(float width = 1e-3f, int particlesAcross = 20, float force = 1e-4f, float viscosity = 1e-6f)
+        public static FluidScene Create(float width = 1e-3f, int particlesAcross = 20, float force = 1e-4f, float viscosity = 1e-6f, PressureSolver solver = PressureSolver.Wcsph)
         {
             if (!(width > 0) || particlesAcross < 6 || !(force > 0) || !(viscosity > 0))
                 throw new ArgumentException("A Poiseuille channel needs a positive width, force and viscosity and at least 6 particles across.");
             float spacing = width / particlesAcross;
             var p = new FluidParameters
             {
+                Solver = solver,
                 ParticleRadius = spacing / 2f,
                 Gravity = Vector3.Zero,
                 ExternalAcceleration = new Vector3(force, 0f, 0f),

@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using System.Numerics;
 using NUnit.Framework;
 using Rivulet.Core.Analysis;
 using Rivulet.Core.Gpu;
@@ -16,10 +17,11 @@ namespace Rivulet.Tests.Physics
     /// everything 2h away from the floor and the surface. Settling: the lattice the particles start on relaxes into
     /// a denser packing (SPH's rest state is not a cubic lattice), so the first second runs with velocity damping;
     /// the second runs with the undamped solver, which must keep the fluid at rest (v_rms below 1% of sqrt(g H)).
-    /// Then the bulk density is within 1% of rho0, the pressure falls with height at rho0 g within 5%, and no
-    /// particle has left the tank. The slope is the mean of a line fit to every frame of the last half second:
-    /// a weakly compressible tank carries small acoustic oscillations, so one frame's fit is one sample of a
-    /// spread of a few percent (and moves with the rounding of the force sums), while their mean is steady.
+    /// Then, for WCSPH, the bulk density is within 1% of rho0 and the Tait pressure falls with height at rho0 g
+    /// within 5%; for DFSPH (density tolerance 0.05%) the bulk density is within 0.1% and the pressure its density
+    /// solve found (p = kappa rho) falls at rho0 g within 2%. No particle may leave the tank. The slope is the mean
+    /// of a line fit to every frame of the last half second: a weakly compressible tank carries small acoustic
+    /// oscillations, so one frame's fit is one sample of a spread of a few percent, while their mean is steady.
     /// (Walled tanks are exercised by the dam-break and moving-box tests.)
     /// </summary>
     [Category("Physics")]
@@ -28,11 +30,12 @@ namespace Rivulet.Tests.Physics
         const float Height = 0.4f;
         const double RelaxSeconds = 1.0, SettleSeconds = 2.0;
 
-        [Test]
-        public void SettledTankMatchesHydrostatics()
+        [TestCase(PressureSolver.Wcsph, 0.01, 0.05)]
+        [TestCase(PressureSolver.Dfsph, 0.001, 0.02, Ignore = "DFSPH does not settle yet: the column bounces on its floor (measured v_rms 0.08 m/s against 0.02, bulk density error 0.12-0.49% against 0.1%); issue 'Water at game speed' stays open on it")]
+        public void SettledTankMatchesHydrostatics(PressureSolver kind, double densityTolerance, double slopeTolerance)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
-            FluidScene scene = HydrostaticTank.Create(Height, layers: 16, columnsX: 10, columnsZ: 10);
+            FluidScene scene = HydrostaticTank.Create(Height, layers: 16, columnsX: 10, columnsZ: 10, parameters: Stepping.For(kind));
             scene.Parameters.PeriodicX = true;
             scene.Parameters.PeriodicZ = true;
             using var solver = new FluidSolver(gpu, scene);
@@ -43,11 +46,28 @@ namespace Rivulet.Tests.Physics
             var speeds = new List<double>();
             var slopes = new List<double>();
             float h = parameters.SupportRadius;
-            float stiffness = TaitEquation.Stiffness(parameters.RestDensity, solver.SpeedOfSound);
-            FluidParticle[] Bulk()
+            float stiffness = kind == PressureSolver.Wcsph ? TaitEquation.Stiffness(parameters.RestDensity, solver.SpeedOfSound) : 0f;
+            var scalars = new Vector4[solver.ParticleCount];
+            bool[] InBulk()
             {
                 float top = particles.Max(p => p.Position.Y);
-                return particles.Where(p => p.Position.Y > 2 * h && p.Position.Y < top - 2 * h).ToArray();
+                return particles.Select(p => p.Position.Y > 2 * h && p.Position.Y < top - 2 * h).ToArray();
+            }
+            FluidParticle[] Bulk()
+            {
+                bool[] bulk = InBulk();
+                return particles.Where((p, i) => bulk[i]).ToArray();
+            }
+            // The pressure each particle has: Tait's from its density, or the density solve's p = kappa rho.
+            double[] BulkPressures()
+            {
+                bool[] bulk = InBulk();
+                if (kind == PressureSolver.Dfsph)
+                    solver.Dfsph.Scalars.GetData(scalars, 0, 0, solver.ParticleCount);
+                return particles.Select((p, i) => kind == PressureSolver.Dfsph
+                        ? (double)scalars[i].Y * p.Density
+                        : TaitEquation.Pressure(p.Density, parameters.RestDensity, stiffness))
+                    .Where((value, i) => bulk[i]).ToArray();
             }
             Settling.Run(solver, RelaxSeconds, SettleSeconds, s =>
             {
@@ -57,9 +77,7 @@ namespace Rivulet.Tests.Physics
                     s.ReadParticles(particles);
                     speeds.Add(FlowMeasures.RmsSpeed(particles, s.ParticleCount));
                     FluidParticle[] layer = Bulk();
-                    slopes.Add(FlowMeasures.FitLine(
-                        layer.Select(p => (double)p.Position.Y).ToArray(),
-                        layer.Select(p => (double)TaitEquation.Pressure(p.Density, parameters.RestDensity, stiffness)).ToArray()).Slope);
+                    slopes.Add(FlowMeasures.FitLine(layer.Select(p => (double)p.Position.Y).ToArray(), BulkPressures()).Slope);
                 }
             });
             solver.ReadParticles(particles);
@@ -73,10 +91,10 @@ namespace Rivulet.Tests.Physics
 
             TestContext.WriteLine($"bulk: {bulk.Length} particles");
             TestContext.WriteLine($"{solver.ParticleCount} particles, {solver.SubstepCount} substeps of {solver.TimeStepLimit * 1e3:F3} ms, {clock.Elapsed.TotalSeconds:F0} s");
-            TestContext.WriteLine($"bulk density error {densityError:P3} (limit 1%), pressure slope {slope:F1} Pa/m vs {expectedSlope:F1} ({slope / expectedSlope - 1:P2}; mean of {slopes.Count} frames, one frame's fit {slopes.Max() / expectedSlope - 1:P2}..{slopes.Min() / expectedSlope - 1:P2}), v_rms {vrms:E2} m/s (limit {limit:E2}), escapes {escapes}");
+            TestContext.WriteLine($"{kind}: bulk density error {densityError:P3} (limit {densityTolerance:P1}), pressure slope {slope:F1} Pa/m vs {expectedSlope:F1} ({slope / expectedSlope - 1:P2}; mean of {slopes.Count} frames, one frame's fit {slopes.Max() / expectedSlope - 1:P2}..{slopes.Min() / expectedSlope - 1:P2}), v_rms {vrms:E2} m/s (limit {limit:E2}), escapes {escapes}");
             Assert.That(slopes.Count, Is.GreaterThan(10), "frames in the averaging window");
-            Assert.That(densityError, Is.LessThanOrEqualTo(0.01), "bulk density error");
-            Assert.That(slope / expectedSlope, Is.EqualTo(1.0).Within(0.05), "pressure-depth slope / rho0 g");
+            Assert.That(densityError, Is.LessThanOrEqualTo(densityTolerance), "bulk density error");
+            Assert.That(slope / expectedSlope, Is.EqualTo(1.0).Within(slopeTolerance), "pressure-depth slope / rho0 g");
             Assert.That(vrms, Is.LessThan(limit), "v_rms after settling");
             Assert.That(escapes, Is.EqualTo(0u), "particles that left the tank");
             Assert.That(particles.All(p => scene.Container.Contains(p.Position)), Is.True, "every particle inside the tank");

@@ -4,6 +4,7 @@ using NUnit.Framework;
 using Rivulet.Core.Gpu;
 using Rivulet.Core.Setup.Scenes;
 using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
 
 namespace Rivulet.Tests.Physics
 {
@@ -17,22 +18,24 @@ namespace Rivulet.Tests.Physics
     {
         const float Width = 1e-3f, Force = 1e-4f, Viscosity = 1e-6f;
 
-        [Test]
-        public void VelocityProfileMatchesTheAnalyticSolution()
+        [TestCase(PressureSolver.Wcsph)]
+        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: not yet run to the end here (over 8 minutes on lavapipe: the viscous step limit, not the flow, bounds this channel's step, at two solves per substep); open in issue 'Water at game speed'")]
+        public void VelocityProfileMatchesTheAnalyticSolution(PressureSolver kind)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
-            FluidScene scene = PoiseuilleChannel.Create(Width, 20, Force, Viscosity);
+            FluidScene scene = PoiseuilleChannel.Create(Width, 20, Force, Viscosity, kind);
+            scene.Parameters.MaxSubstepsPerFrame = 256;
             using var solver = new FluidSolver(gpu, scene);
             var particles = new FluidParticle[solver.ParticleCount];
             double steadyMax = Force * Width * Width / (8 * Viscosity);
 
             double transientTime = 0.1 * Width * Width / Viscosity;
-            RunTo(solver, transientTime);
+            Stepping.RunTo(solver, transientTime);
             solver.ReadParticles(particles);
             double transient = CentreSpeed(particles, solver.ParticleCount);
             double transientExpected = PoiseuilleChannel.Velocity(Width / 2, solver.SimulatedTime, Width, Force, Viscosity);
 
-            RunTo(solver, 1.5 * Width * Width / Viscosity);
+            Stepping.RunTo(solver, 1.5 * Width * Width / Viscosity);
             solver.ReadParticles(particles);
             double steady = CentreSpeed(particles, solver.ParticleCount);
             double worst = 0;
@@ -46,17 +49,11 @@ namespace Rivulet.Tests.Physics
             }
 
             TestContext.WriteLine($"t = {transientTime:F3} s: centre {transient:E3} m/s vs {transientExpected:E3} ({transient / transientExpected - 1:+0.0%;-0.0%})");
-            TestContext.WriteLine($"steady (t = {solver.SimulatedTime:F2} s): centre {steady:E3} m/s vs {steadyMax:E3} ({steady / steadyMax - 1:+0.0%;-0.0%}); worst bin {worst:P1} of u_max; {solver.SubstepCount} substeps");
+            TestContext.WriteLine($"steady (t = {solver.SimulatedTime:F2} s): centre {steady:E3} m/s vs {steadyMax:E3} ({steady / steadyMax - 1:+0.0%;-0.0%}); worst bin {worst:P1} of u_max; {solver.SubstepCount} substeps ({kind})");
             Assert.That(steady / steadyMax, Is.EqualTo(1.0).Within(0.05), "steady centre-line speed");
             Assert.That(transient / transientExpected, Is.EqualTo(1.0).Within(0.10), "centre-line speed during spin-up");
             Assert.That(worst, Is.LessThan(0.1), "profile, worst of 10 bins, relative to u_max");
             TestGpu.AssertHealthy(gpu);
-        }
-
-        static void RunTo(FluidSolver solver, double seconds)
-        {
-            while (solver.SimulatedTime < seconds - 1e-9)
-                solver.Substep((float)Math.Min(solver.TimeStepLimit, seconds - solver.SimulatedTime));
         }
 
         static double CentreSpeed(FluidParticle[] particles, int count) =>
