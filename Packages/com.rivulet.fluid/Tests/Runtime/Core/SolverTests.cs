@@ -94,8 +94,10 @@ namespace Rivulet.Tests
                 solver.ReadStatistics();
                 solver.ReadObstacleForces(forces);
             }
-            for (int i = 0; i < 10; i++)
-                Frame(); // warm-up: first-use dictionary growth in the device
+            // Warm-up: first-use dictionary growth in the device, and DFSPH's recorded iterations settling from the
+            // maximum to what the flow needs (the host's descriptor-set cache meets each new pattern once).
+            for (int i = 0; i < 40; i++)
+                Frame();
             int buffers = counting.BuffersCreated, programs = counting.ProgramsLoaded;
             bool measurable = Type.GetType("Mono.Runtime") == null;
             long allocated = GC.GetAllocatedBytesForCurrentThread();

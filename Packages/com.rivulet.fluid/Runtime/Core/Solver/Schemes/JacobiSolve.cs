@@ -8,8 +8,9 @@ namespace Rivulet.Core.Solver
     /// converged) and an indirect pressure pass, so a converged solve costs its recorded iterations only their tiny
     /// argument kernels. The number recorded adapts to the iterations the solve needed lately (from the asynchronous
     /// statistics, a frame or more old): it rises at once to half as much again as their maximum, doubles after a
-    /// solve ended unconverged at the recorded cap, and falls by one per arrival, within [minimum, maximum]: a flow
-    /// that needed more a moment ago may need it again, and an unconverged solve leaves compression behind. Until the first statistics arrive it records the maximum: a fluid released from rest builds
+    /// solve ended unconverged at the recorded cap, and falls by a quarter per arrival, within [minimum, maximum]: a
+    /// flow that needed more a moment ago may need it again, and an unconverged solve leaves compression behind,
+    /// while every recorded iteration costs three dispatches even when it gets no groups (0.3 ms each on lavapipe). Until the first statistics arrive it records the maximum: a fluid released from rest builds
     /// its whole pressure field in the first steps (a 40-particle column needs about 80 iterations), and a solve left
     /// unconverged then compresses the fluid and kicks it apart in the next.
     /// </summary>
@@ -58,7 +59,7 @@ namespace Rivulet.Core.Solver
         {
             int wanted = endedAtCap > 0
                 ? 2 * RecordedIterations
-                : System.Math.Max(recentMax + System.Math.Max(2, recentMax / 2), RecordedIterations - 1);
+                : System.Math.Max(recentMax + System.Math.Max(2, recentMax / 2), RecordedIterations * 3 / 4);
             Record(wanted, minimum, maximum);
         }
 
