@@ -41,18 +41,16 @@ namespace Rivulet.UnityCheck
         }
 
         /// <summary>
-        /// Unity's public API index: RIVULET_UNITY_API when set, else ../shared/unity-api beside the project,
-        /// else /work/shared/unity-api. Null when none exists (the surface then cannot be verified here).
+        /// Unity's public API index: RIVULET_UNITY_API when set, else ../shared/unity-api beside the project.
+        /// Null when neither exists (the surface then cannot be verified here).
         /// </summary>
         public static string SharedUnityApi(string projectRoot)
         {
             string fromEnvironment = Environment.GetEnvironmentVariable("RIVULET_UNITY_API");
             if (!string.IsNullOrEmpty(fromEnvironment))
                 return fromEnvironment;
-            foreach (string candidate in new[] { Path.Combine(projectRoot, "..", "shared", "unity-api"), "/work/shared/unity-api" })
-                if (File.Exists(Path.Combine(candidate, "UnityEngine-2022.3.txt")))
-                    return Path.GetFullPath(candidate);
-            return null;
+            string besideProject = Path.Combine(projectRoot, "..", "shared", "unity-api");
+            return File.Exists(Path.Combine(besideProject, "UnityEngine-2022.3.txt")) ? Path.GetFullPath(besideProject) : null;
         }
 
         /// <summary>An index file by name: Unity's own (../shared/unity-api) or the transcribed URP / SRP Core ones (Headless/UnityApi/index).</summary>
