@@ -35,12 +35,7 @@ namespace Rivulet.Cli.Run
             foreach (string name in scenes)
                 RunnerScene.Create(name);   // an unknown scene fails before any device opens
             PressureSolver[] solvers = options.Text("--solver", "dfsph,wcsph").Split(',', StringSplitOptions.RemoveEmptyEntries)
-                .Select(s => s switch
-                {
-                    "dfsph" => PressureSolver.Dfsph,
-                    "wcsph" => PressureSolver.Wcsph,
-                    _ => throw new UsageException($"--solver takes dfsph, wcsph or both (dfsph,wcsph), not '{s}'."),
-                }).ToArray();
+                .Select(s => RunCommand.ParseSolver(s, "dfsph, wcsph or both (dfsph,wcsph)")).ToArray();
             string outputFolder = Path.GetFullPath(options.Text("--out", Path.Combine("out", "bench")));
             options.ThrowIfUnused();
             try

@@ -70,11 +70,14 @@ namespace Rivulet.Cli.Run
         }
 
         /// <summary>--solver dfsph|wcsph (default wcsph, FluidParameters' default).</summary>
-        public static PressureSolver SolverOption(Options options) => options.Text("--solver", "wcsph") switch
+        public static PressureSolver SolverOption(Options options) => ParseSolver(options.Text("--solver", "wcsph"), "wcsph (weakly compressible, the default) or dfsph (divergence-free)");
+
+        /// <summary>A solver's name on the command line; <paramref name="choices"/> completes the error "--solver takes ...".</summary>
+        public static PressureSolver ParseSolver(string name, string choices) => name switch
         {
             "dfsph" => PressureSolver.Dfsph,
             "wcsph" => PressureSolver.Wcsph,
-            string other => throw new UsageException($"--solver takes wcsph (weakly compressible, the default) or dfsph (divergence-free), not '{other}'."),
+            _ => throw new UsageException($"--solver takes {choices}, not '{name}'."),
         };
 
         /// <summary>--time accurate|realtime (default accurate).</summary>
@@ -174,7 +177,7 @@ namespace Rivulet.Cli.Run
                 }
                 series.Append(string.Create(CultureInfo.InvariantCulture,
                     $"{solver.SimulatedTime:F5},{solver.SubstepCount},{kinetic:E5},{meanError:E5},{maxError:E5},{stats.NeighbourOverflows},{stats.Escapes},{front},"
-                    + $"{lastReport.Substeps},{lastReport.TimeStep:E4},{lastReport.PlannedTimeStep:E4},{Math.Min(1.0, meter.SubstepCap * lastReport.PlannedTimeStep * GameSpeedMeter.GameFramesPerSecond):F4},"
+                    + $"{lastReport.Substeps},{lastReport.TimeStep:E4},{lastReport.PlannedTimeStep:E4},{GameSpeedMeter.RealTimeFraction(lastReport, meter.SubstepCap):F4},"
                     + $"{stats.DivergenceIterations},{stats.DensityIterations},{stats.DivergenceSolvesAtCap + stats.DensitySolvesAtCap},{stats.ClampedParticleSteps},{stats.CompressionMean:E4}\n"));
 
                 string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}";

@@ -36,8 +36,8 @@ namespace Rivulet.Core.Analysis
         }
 
         /// <summary>
-        /// Adds a frame. Its real-time fraction at 60 FPS is what <paramref name="substepCap"/> substeps of the step the
-        /// flow allowed cover of 1/60 s, at most 1 (the accurate policy's slow motion, whatever frame rate the run used).
+        /// Adds a frame. Its real-time fraction at 60 FPS is what the meter's cap of substeps of the step the flow
+        /// allowed cover of 1/60 s, at most 1 (<see cref="RealTimeFraction"/>), whatever frame rate the run used.
         /// </summary>
         public void AddFrame(in StepReport report)
         {
@@ -46,11 +46,15 @@ namespace Rivulet.Core.Analysis
             frames++;
             substeps += report.Substeps;
             simulatedSeconds += report.SimulatedTime;
-            double fraction = Math.Min(1.0, cap * (double)report.PlannedTimeStep * GameFramesPerSecond);
+            double fraction = RealTimeFraction(report, cap);
             fractionSum += fraction;
             if (fraction >= 0.9999)
                 framesInRealTime++;
         }
+
+        /// <summary>What <paramref name="substepCap"/> substeps of the step the flow allowed in <paramref name="report"/> cover of 1/60 s, at most 1.</summary>
+        public static double RealTimeFraction(in StepReport report, int substepCap) =>
+            Math.Min(1.0, substepCap * (double)report.PlannedTimeStep * GameFramesPerSecond);
 
         /// <summary>Adds statistics that arrived (iterations, clamps, compression).</summary>
         public void AddStatistics(in SolverStatistics arrived) => totals.Accumulate(arrived);
@@ -72,7 +76,7 @@ namespace Rivulet.Core.Analysis
         public double RealTimeShare => frames > 0 ? framesInRealTime / (double)frames : 0;
 
         /// <summary>Solver iterations (both solves) per substep counted by the statistics.</summary>
-        public double IterationsPerSubstep => totals.Steps > 0 ? (totals.DivergenceIterations + totals.DensityIterations) / (double)totals.Steps : 0;
+        public double IterationsPerSubstep => totals.IterationsPerSubstep;
 
         public double DensityIterationsPerSubstep => totals.Steps > 0 ? totals.DensityIterations / (double)totals.Steps : 0;
 
@@ -90,7 +94,7 @@ namespace Rivulet.Core.Analysis
             : 0;
 
         /// <summary>Share of particle-steps whose speed was clamped to the substep's lambda d / dt.</summary>
-        public double ClampedShare => totals.Steps > 0 ? totals.ClampedParticleSteps / ((double)totals.Steps * particles) : 0;
+        public double ClampedShare => totals.ClampedShare(particles);
 
         /// <summary>Mean compression max(rho / rho0 - 1, 0) of the particle-steps counted (DFSPH).</summary>
         public double CompressionMean => totals.CompressionMean;

@@ -49,6 +49,12 @@ namespace Rivulet.Core.Solver
         /// <summary>Iterations of the density solves (DFSPH), summed; their maximum; solves that ended unconverged at the recorded cap.</summary>
         public uint DensityIterations, DensityIterationsMax, DensitySolvesAtCap;
 
+        /// <summary>Iterations of both solves per substep counted (DFSPH; 0 without substeps).</summary>
+        public double IterationsPerSubstep => Steps > 0 ? (DivergenceIterations + (double)DensityIterations) / Steps : 0;
+
+        /// <summary>Share of the particle-steps of <paramref name="particleCount"/> particles whose speed was clamped.</summary>
+        public double ClampedShare(int particleCount) => Steps > 0 && particleCount > 0 ? ClampedParticleSteps / ((double)Steps * particleCount) : 0;
+
         /// <summary>The counters as the GPU lays them out.</summary>
         public static SolverStatistics From(uint[] slots) => new SolverStatistics
         {

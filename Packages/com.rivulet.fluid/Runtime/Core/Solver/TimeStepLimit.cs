@@ -17,8 +17,17 @@ namespace Rivulet.Core.Solver
         public static float Compute(FluidParameters parameters, float speedOfSound, float speedLimit, float viscousCorrection = 1f)
         {
             float h = parameters.SupportRadius;
-            float smoothingLength = 0.5f * h;
-            float dt = parameters.CflNumber * h / (speedOfSound + speedLimit);
+            return MathF.Min(parameters.CflNumber * h / (speedOfSound + speedLimit), ForceLimits(parameters, 0.5f * h, viscousCorrection));
+        }
+
+        /// <summary>
+        /// The viscous diffusion limit 0.125 l^2 / (nu C) and the body-force limit 0.25 sqrt(l / |a|) for smoothing
+        /// length <paramref name="smoothingLength"/>, the smaller of the two (infinity when neither acts). Both
+        /// schemes' steps are bounded by them.
+        /// </summary>
+        public static float ForceLimits(FluidParameters parameters, float smoothingLength, float viscousCorrection)
+        {
+            float dt = float.PositiveInfinity;
             if (parameters.Viscosity > 0f)
                 dt = MathF.Min(dt, 0.125f * smoothingLength * smoothingLength / (parameters.Viscosity * viscousCorrection));
             float body = (parameters.Gravity + parameters.ExternalAcceleration).Length();

@@ -22,12 +22,7 @@ namespace Rivulet.Core.Solver
         public static float FlowLimit(FluidParameters parameters, float speed, float viscousCorrection)
         {
             float spacing = parameters.Spacing;
-            float dt = parameters.CflFactor * spacing / MathF.Max(speed, MinPlannedSpeed);
-            if (parameters.Viscosity > 0f)
-                dt = MathF.Min(dt, 0.125f * spacing * spacing / (parameters.Viscosity * viscousCorrection));
-            float body = (parameters.Gravity + parameters.ExternalAcceleration).Length();
-            if (body > 0f)
-                dt = MathF.Min(dt, 0.25f * MathF.Sqrt(spacing / body));
+            float dt = MathF.Min(parameters.CflFactor * spacing / MathF.Max(speed, MinPlannedSpeed), TimeStepLimit.ForceLimits(parameters, spacing, viscousCorrection));
             return Math.Clamp(dt, MinTimeStep, parameters.MaxTimeStep);
         }
 

@@ -20,10 +20,10 @@ namespace Rivulet.Simulation
             public bool HasData => Frames > 0;
 
             /// <summary>Solver iterations per substep (both solves).</summary>
-            public float IterationsPerSubstep => Statistics.Steps > 0 ? (Statistics.DivergenceIterations + Statistics.DensityIterations) / (float)Statistics.Steps : 0f;
+            public float IterationsPerSubstep => (float)Statistics.IterationsPerSubstep;
 
             /// <summary>Share of particle-steps whose speed was clamped (keep-real-time policy, or the safety net).</summary>
-            public float ClampedShare => Statistics.Steps > 0 && ParticleCount > 0 ? Statistics.ClampedParticleSteps / ((float)Statistics.Steps * ParticleCount) : 0f;
+            public float ClampedShare => (float)Statistics.ClampedShare(ParticleCount);
 
             public uint SolvesAtCap => Statistics.DensitySolvesAtCap + Statistics.DivergenceSolvesAtCap;
         }
