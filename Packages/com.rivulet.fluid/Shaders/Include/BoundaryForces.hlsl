@@ -25,6 +25,13 @@ float RvArtificialViscosity(float approach, float meanDensity)
     return approach < 0.0 ? _ArtificialViscosity * _SpeedOfSound * _SupportRadius * approach / meanDensity : 0.0;
 }
 
+// The rate (1/s, per unit mass of the neighbour) at which that term damps the pair's approach along r: the factor
+// of (v_i - v_j) . r_hat in its component along r_hat, alpha c h (-r . grad W) / ((r^2 + eps) meanDensity) >= 0.
+float RvArtificialViscosityRate(float3 r, float3 gradient, float softenedDistanceSq, float meanDensity)
+{
+    return _ArtificialViscosity * _SpeedOfSound * _SupportRadius * -dot(r, gradient) / (softenedDistanceSq * meanDensity);
+}
+
 // The laminar viscosity term alone, for the gradient of the scheme's kernel: friction f (1 - WallSlip for
 // container walls, 1 for obstacles) times the Morris term with the wall's no-slip factor.
 float3 RvBoundaryViscousTerm(float3 relativeVelocity, float3 r, float distanceSq, float3 gradient, BoundaryParticle b, float noSlip)

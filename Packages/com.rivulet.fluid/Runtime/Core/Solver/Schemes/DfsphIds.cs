@@ -7,7 +7,7 @@ namespace Rivulet.Core.Solver
     {
         public readonly int Particles, NextParticles, Neighbours, Boundary, Scalars, ScalarsIn, SortPairs, Arguments, Statistics, Obstacles,
             ReactionSources, ReactionSourcesIn, CellTable, SampleForces, ParticleCount, BoundaryCount, NeighbourCapacity, TimeStep, Tolerance,
-            WarmStart, Relaxation, MinIterations, MinNeighbours, Solve, ErrorGroups, FactorEpsilon, PressureScale, CubicNorm, CubicSlope, SpeedLimit,
+            WarmStart, Relaxation, MinIterations, MinNeighbours, Solve, ErrorGroups, FactorEpsilon, CubicNorm, CubicSlope, SpeedLimit,
             DampingFactor, ContactDistance, ObstacleCount, SampleCount, DynamicOffset, BodyAcceleration, SurfaceTension, Viscosity,
             BoundaryFriction, ContainerMin, ContainerMax;
 
@@ -39,7 +39,6 @@ namespace Rivulet.Core.Solver
             Solve = gpu.PropertyToId("_Solve");
             ErrorGroups = gpu.PropertyToId("_ErrorGroups");
             FactorEpsilon = gpu.PropertyToId("_FactorEpsilon");
-            PressureScale = gpu.PropertyToId("_PressureScale");
             CubicNorm = gpu.PropertyToId("_CubicNorm");
             CubicSlope = gpu.PropertyToId("_CubicSlope");
             SpeedLimit = gpu.PropertyToId("_SpeedLimit");

@@ -31,10 +31,11 @@ namespace Rivulet.Core.Solver
 
         /// <summary>
         /// The artificial viscosity's velocity scale as a fraction of WCSPH's nominal sound speed 10 sqrt(2 g H)
-        /// (DfsphForces.compute), chosen on the Martin and Moyce dam break (20 particles across, DamBreakTests):
-        /// without it the front runs 10-17% ahead; at 1 the points are within 6% but the late slope dZ/dT is 12% low;
-        /// at 0.5 the slope is -7% but the front at T = 1.2 is +9.8%; at 0.7 the worst point is +7.3% and the slope
-        /// -7.4% (the test allows 8% and 10%). It is a fitted dissipation, stated as such.
+        /// (DfsphForces.compute: between fluid particles, limited so it never reverses an approach). The Martin and
+        /// Moyce dam break (20 particles across, DamBreakTests) does not need it: at 0 its points are within +3.6%
+        /// and dZ/dT +4.8%; at 0.7 +2.8% and +3.4%; at 1.4 +3.3% and +4.4% (the test allows 8% and 10%). It stays
+        /// at 0.7 as the dissipation that calms what the solves' tolerance leaves (splashes, a resting tank's
+        /// column: v_rms 0.008 m/s at 0.01% in HydrostaticTests); it does not bound the step.
         /// </summary>
         const float ArtificialViscosityScale = 0.7f;
 
@@ -46,7 +47,7 @@ namespace Rivulet.Core.Solver
         readonly int reorderKernel, densityKernel, forcesKernel, advectKernel, flowKernel, pressureKernel, gatherKernel;
         readonly JacobiSolve divergence, density;
         readonly IGpuBuffer reactionSources;
-        readonly float viscousCorrection, pressureScale;
+        readonly float viscousCorrection;
         readonly int substepMarker;
         readonly float fluidHeight;
         IGpuBuffer scalars, scalarsNext;
@@ -63,7 +64,6 @@ namespace Rivulet.Core.Solver
             kernel = new CubicSplineKernel(parameters.SupportRadius);
             float restSpacing = KernelLattice.RestSpacing(kernel, parameters.Spacing);
             viscousCorrection = KernelLattice.ViscousLaplacianCorrection(kernel, restSpacing);
-            pressureScale = KernelLattice.PressureGradientCorrection(kernel, parameters.Spacing, restSpacing);
             int scalarCount = context.ParticleCount + context.Groups;
             scalars = context.Own(gpu.CreateBuffer("Rivulet.DfsphScalarsA", GpuBufferType.Structured, scalarCount, 16));
             scalarsNext = context.Own(gpu.CreateBuffer("Rivulet.DfsphScalarsB", GpuBufferType.Structured, scalarCount, 16));
@@ -124,6 +124,9 @@ namespace Rivulet.Core.Solver
 
         public float StableTimeStep(FluidParameters values, float speed) => TimeStepPlan.FlowLimit(values, speed, viscousCorrection);
 
+        /// <summary>The artificial viscosity's velocity scale c: WCSPH's nominal sound speed, scaled (0 without gravity: then it is off).</summary>
+        float ArtificialSpeed(FluidParameters values) => ArtificialViscosityScale * FluidSolver.NominalSpeedOfSound(values, fluidHeight);
+
         public void ApplyParameters(FluidParameters values)
         {
             parameters = values;
@@ -140,8 +143,6 @@ namespace Rivulet.Core.Solver
                 program.SetFloat(ids.CubicNorm, kernel.Norm);
                 program.SetFloat(ids.CubicSlope, kernel.Slope);
             }
-            foreach (IComputeProgram program in new[] { densityProgram, solveProgram, obstacleProgram })
-                program.SetFloat(ids.PressureScale, pressureScale);
             foreach (IComputeProgram program in new[] { densityProgram, solveProgram, forcesProgram })
                 program.SetInt(ids.NeighbourCapacity, context.NeighbourCapacity);
             // Below this the factor's denominator is an isolated particle's (a millionth of a full neighbourhood's, ~7 (rho0 / h)^2).
@@ -157,9 +158,8 @@ namespace Rivulet.Core.Solver
             {
                 program.SetFloat(ids.Viscosity, viscosityCoefficient);
                 program.SetFloat(ids.BoundaryFriction, 1f - values.WallSlip);
-                // The artificial viscosity's velocity scale: WCSPH's nominal sound speed (none without gravity: then it is off).
                 program.SetFloat(context.Ids.ArtificialViscosity, values.ArtificialViscosity);
-                program.SetFloat(context.Ids.SpeedOfSound, ArtificialViscosityScale * FluidSolver.NominalSpeedOfSound(values, fluidHeight));
+                program.SetFloat(context.Ids.SpeedOfSound, ArtificialSpeed(values));
             }
             forcesProgram.SetFloat(ids.SurfaceTension, values.SurfaceTension);
             forcesProgram.SetVector(ids.BodyAcceleration, new Vector4(values.Gravity + values.ExternalAcceleration, 0f));

@@ -31,11 +31,13 @@ namespace Rivulet.Tests.Physics
         const double RelaxSeconds = 1.0, SettleSeconds = 2.0;
 
         [TestCase(PressureSolver.Wcsph, 0.01, 0.05)]
-        [TestCase(PressureSolver.Dfsph, 0.001, 0.02, Ignore = "DFSPH does not settle yet: the column bounces on its floor (measured v_rms 0.08 m/s against 0.02, bulk density error 0.12-0.49% against 0.1%); issue 'Water at game speed' stays open on it")]
+        [TestCase(PressureSolver.Dfsph, 0.001, 0.02)]
         public void SettledTankMatchesHydrostatics(PressureSolver kind, double densityTolerance, double slopeTolerance)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
-            FluidScene scene = HydrostaticTank.Create(Height, layers: 16, columnsX: 10, columnsZ: 10, parameters: Stepping.For(kind));
+            FluidParameters settings = Stepping.For(kind);
+            settings.DensityTolerance = Settling.RestingDensityTolerance;
+            FluidScene scene = HydrostaticTank.Create(Height, layers: 16, columnsX: 10, columnsZ: 10, parameters: settings);
             scene.Parameters.PeriodicX = true;
             scene.Parameters.PeriodicZ = true;
             using var solver = new FluidSolver(gpu, scene);

@@ -21,7 +21,7 @@ namespace Rivulet.Tests.Physics
     public sealed class ObstacleTests
     {
         [TestCase(PressureSolver.Wcsph)]
-        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH's tank does not settle yet (see HydrostaticTests), so the box's force swings (-36..+89 N per frame around 39 N) and the 16-frame mean is luck: +3.7%, +3.8% and -13.7% in three runs; open in issue 'Water at game speed'")]
+        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: the tank now settles and the force is steady (31-41 N per frame), but its mean reads low: 36.2 N against rho0 g V = 39.2 N (-7.8%; the limit is 5%); open in issue 'Water at game speed'")]
         public void ASubmergedBoxFeelsTheBuoyancyOfItsVolume(PressureSolver kind)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
@@ -31,9 +31,11 @@ namespace Rivulet.Tests.Physics
             const float spacing = 0.025f, height = 16 * spacing;
             const int columns = 14;
             var half = new Vector3(4 * spacing, 2 * spacing, 4 * spacing);
-            Vector3 middle = HydrostaticTank.Create(height, layers: 16, columnsX: columns, columnsZ: columns, parameters: Stepping.For(kind)).Container.Center;
+            FluidParameters settings = Stepping.For(kind);
+            settings.DensityTolerance = Settling.RestingDensityTolerance;
+            Vector3 middle = HydrostaticTank.Create(height, layers: 16, columnsX: columns, columnsZ: columns, parameters: settings).Container.Center;
             Bounds box = Bounds.FromCenterSize(new Vector3(middle.X, height / 2, middle.Z), 2 * half);
-            FluidScene scene = HydrostaticTank.Create(height, layers: 16, columnsX: columns, columnsZ: columns, parameters: Stepping.For(kind), exclusions: new[] { box });
+            FluidScene scene = HydrostaticTank.Create(height, layers: 16, columnsX: columns, columnsZ: columns, parameters: settings, exclusions: new[] { box });
             scene.Parameters.PeriodicX = true;
             scene.Parameters.PeriodicZ = true;
             using var solver = new FluidSolver(gpu, scene);
@@ -56,7 +58,7 @@ namespace Rivulet.Tests.Physics
         }
 
         [TestCase(PressureSolver.Wcsph)]
-        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: up to 2 of 3584 particles end a frame inside the triangle-mesh cube (meshes have no contact safety net, and DFSPH's step is 10x longer); open in issue 'Water at game speed'")]
+        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: 2-3 of 3584 particles end a frame inside the triangle-mesh cube (meshes have no contact safety net, and DFSPH's step is 10x longer); open in issue 'Water at game speed'")]
         public void NoParticleEndsUpInsideAnyObstacle(PressureSolver kind)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
