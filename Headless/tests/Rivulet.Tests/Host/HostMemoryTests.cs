@@ -24,8 +24,15 @@ namespace Rivulet.Tests.Host
     {
         const int SubstepsPerFrame = 8, WarmUpFrames = 25, MeasuredFrames = 250;
 
-        /// <summary>Allowed net growth of the driver's callback allocations over the measured substeps: none.</summary>
+        /// <summary>
+        /// Allowed net growth of the driver's callback allocations over the measured substeps: none, once lavapipe's
+        /// queue thread has let go of the last submit's transient allocation, which it may free a moment after the
+        /// fence signals (seen once in CI: one live allocation of 168 bytes right after the final flush).
+        /// </summary>
         const long CallbackSlack = 0;
+
+        /// <summary>How long the in-process check waits for that transient allocation to be freed.</summary>
+        static readonly TimeSpan TransientGrace = TimeSpan.FromMilliseconds(500);
 
         /// <summary>
         /// The soak samples the callbacks between frames, where lavapipe's queue thread may still hold one transient
@@ -66,6 +73,13 @@ namespace Rivulet.Tests.Host
             long setsBefore = gpu.DescriptorSetsCreated;
             Frames(MeasuredFrames);
             HostAllocationSnapshot after = gpu.Context.HostAllocations.Snapshot();
+            // A leak stays live; the queue thread's transient goes within the grace period.
+            var grace = System.Diagnostics.Stopwatch.StartNew();
+            while (after.Live - before.Live > CallbackSlack && grace.Elapsed < TransientGrace)
+            {
+                System.Threading.Thread.Sleep(10);
+                after = gpu.Context.HostAllocations.Snapshot();
+            }
             TestContext.WriteLine($"{solver.ParticleCount} particles, {MeasuredFrames * SubstepsPerFrame} substeps on {gpu.Capabilities.DeviceName} (uniform blocks as storage buffers: {gpu.Context.UniformBlocksAsStorageBuffers})");
             TestContext.WriteLine($"driver callbacks: {before} -> {after}: {after.Allocations - before.Allocations} allocations made during the window");
             TestContext.WriteLine($"descriptor sets: {setsBefore} -> {gpu.DescriptorSetsCreated}");
