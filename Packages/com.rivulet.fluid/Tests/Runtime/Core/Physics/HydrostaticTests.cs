@@ -18,10 +18,11 @@ namespace Rivulet.Tests.Physics
     /// a denser packing (SPH's rest state is not a cubic lattice), so the first second runs with velocity damping;
     /// the second runs with the undamped solver, which must keep the fluid at rest (v_rms below 1% of sqrt(g H)).
     /// Then, for WCSPH, the bulk density is within 1% of rho0 and the Tait pressure falls with height at rho0 g
-    /// within 5%; for DFSPH (density tolerance 0.05%) the bulk density is within 0.1% and the pressure its density
-    /// solve found (p = kappa rho) falls at rho0 g within 2%. No particle may leave the tank. The slope is the mean
-    /// of a line fit to every frame of the last half second: a weakly compressible tank carries small acoustic
-    /// oscillations, so one frame's fit is one sample of a spread of a few percent, while their mean is steady.
+    /// within 5%; for DFSPH (density tolerance 0.01%, Settling.RestingDensityTolerance) the bulk density is
+    /// within 0.1% and the pressure its density solve found (p = kappa rho) falls at rho0 g within 2%. No particle
+    /// may leave the tank. The slope is the mean of a line fit to every frame of the last half second: a weakly
+    /// compressible tank carries small acoustic oscillations, so one frame's fit is one sample of a spread of a few
+    /// percent, while their mean is steady.
     /// (Walled tanks are exercised by the dam-break and moving-box tests.)
     /// </summary>
     [Category("Physics")]
