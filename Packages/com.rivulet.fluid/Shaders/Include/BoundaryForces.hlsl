@@ -18,18 +18,18 @@ float _SpeedOfSound;         // c
 float _BoundaryFriction;     // 1 - wall slip, for container walls
 float _PressureGradientScale;
 
+// alpha c h / meanDensity: the artificial viscosity's strength per unit approach.
+float RvArtificialViscosityCoefficient(float meanDensity)
+{
+    return _ArtificialViscosity * _SpeedOfSound * _SupportRadius / meanDensity;
+}
+
 // Monaghan's artificial viscosity of an approaching pair ((v_i - v_j) . r / (r^2 + eps) = approach < 0), per unit
 // mass of the neighbour (times m_j or psi_b) along grad W: alpha c h approach / meanDensity; 0 when separating.
 float RvArtificialViscosity(float approach, float meanDensity)
 {
+    // (Multiplied in the order WCSPH's validated runs used, not as RvArtificialViscosityCoefficient * approach.)
     return approach < 0.0 ? _ArtificialViscosity * _SpeedOfSound * _SupportRadius * approach / meanDensity : 0.0;
-}
-
-// The rate (1/s, per unit mass of the neighbour) at which that term damps the pair's approach along r: the factor
-// of (v_i - v_j) . r_hat in its component along r_hat, alpha c h (-r . grad W) / ((r^2 + eps) meanDensity) >= 0.
-float RvArtificialViscosityRate(float3 r, float3 gradient, float softenedDistanceSq, float meanDensity)
-{
-    return _ArtificialViscosity * _SpeedOfSound * _SupportRadius * -dot(r, gradient) / (softenedDistanceSq * meanDensity);
 }
 
 // The laminar viscosity term alone, for the gradient of the scheme's kernel: friction f (1 - WallSlip for
