@@ -42,6 +42,10 @@ struct ObstacleRecord
     uint firstSample;         // first of this obstacle's particles in the dynamic boundary region
     float3 angularVelocity;
     uint sampleCount;
+    float3 fieldOrigin;       // meshes: the signed distance field's first node in the local frame (MeshDistanceField)
+    float fieldCell;          // node spacing; 0 when the obstacle has no field
+    uint3 fieldSize;          // nodes per axis, x fastest
+    uint fieldOffset;         // first of its values in _ObstacleFields
 };
 
 struct ObstacleForce

@@ -79,8 +79,12 @@ namespace Rivulet.Core.Gpu
         public uint FirstSample;
         public Vector3 AngularVelocity;
         public uint SampleCount;
+        public Vector3 FieldOrigin;     // meshes: the distance field's first node, local frame
+        public float FieldCell;
+        public uint FieldSizeX, FieldSizeY, FieldSizeZ;
+        public uint FieldOffset;        // first of the field's values in the obstacle fields buffer
 
-        public const int Stride = 80;
+        public const int Stride = 112;
     }
 
     /// <summary>The force and torque (about the obstacle's position) the fluid exerted on one obstacle.</summary>

@@ -18,16 +18,19 @@ namespace Rivulet.Core.Obstacles
         readonly List<Vector3>[] samples;
         readonly float[][] volumes;
         readonly float[][] baseDensities;
+        readonly MeshDistanceField[] fields;
         readonly bool[] used;
         readonly BoundaryParticle[] packed;
+        readonly float[] packedFields;
         readonly float spacing;
         readonly IDensityKernel kernel;
         readonly float restDensity;
 
-        public ObstacleSet(int capacity, int sampleCapacity, float spacing, IDensityKernel kernel, float restDensity)
+        public ObstacleSet(int capacity, int sampleCapacity, float spacing, IDensityKernel kernel, float restDensity, int fieldCapacity = 0)
         {
             Capacity = capacity;
             SampleCapacity = sampleCapacity;
+            FieldCapacity = fieldCapacity;
             this.spacing = spacing;
             this.kernel = kernel;
             this.restDensity = restDensity;
@@ -35,26 +38,38 @@ namespace Rivulet.Core.Obstacles
             samples = new List<Vector3>[Math.Max(1, capacity)];
             volumes = new float[Math.Max(1, capacity)][];
             baseDensities = new float[Math.Max(1, capacity)][];
+            fields = new MeshDistanceField[Math.Max(1, capacity)];
             used = new bool[Math.Max(1, capacity)];
             packed = new BoundaryParticle[Math.Max(1, sampleCapacity)];
+            packedFields = new float[Math.Max(1, fieldCapacity)];
         }
 
         public int Capacity { get; }
 
         public int SampleCapacity { get; }
 
+        /// <summary>Signed-distance values all mesh obstacles' fields together may hold.</summary>
+        public int FieldCapacity { get; }
+
         /// <summary>Slots in use, up to the highest used one (the GPU loops over this many records).</summary>
         public int ActiveCount { get; private set; }
 
         public int SampleCount { get; private set; }
 
+        public int FieldValueCount { get; private set; }
+
         public bool RecordsDirty { get; private set; }
 
         public bool SamplesDirty { get; private set; }
 
+        public bool FieldsDirty { get; private set; }
+
         public ObstacleRecord[] Records => records;
 
         public BoundaryParticle[] PackedSamples => packed;
+
+        /// <summary>Every mesh's distance field, one after another (each record's FieldOffset).</summary>
+        public float[] PackedFields => packedFields;
 
         public int Add(ObstacleDescription description, ObstaclePose pose) => Add(Prepare(description), pose);
 
@@ -74,8 +89,9 @@ namespace Rivulet.Core.Obstacles
                 extents = MeshSampler.Bounds(description.Vertices ?? Array.Empty<Vector3>()).HalfSize;
             List<Vector3> points = ObstacleSampler.Sample(description, spacing);
             float[] pointVolumes = BoundaryVolumes.Compute(points, kernel, restDensity, spacing);
+            MeshDistanceField field = description.Shape == ObstacleShape.Mesh ? MeshDistanceField.Build(description.Vertices, description.Triangles, spacing) : null;
             return new PreparedObstacle(description.Shape, description.Friction, extents, spacing, kernel.H, kernel.Name, restDensity,
-                points, pointVolumes, BoundaryVolumes.BaseDensities(points, pointVolumes, kernel));
+                points, pointVolumes, BoundaryVolumes.BaseDensities(points, pointVolumes, kernel), field);
         }
 
         /// <summary>Adds an obstacle prepared by <see cref="Prepare"/> (on any thread) for this set's spacing.</summary>
@@ -95,11 +111,15 @@ namespace Rivulet.Core.Obstacles
             if (SampleCount + prepared.SampleCount > SampleCapacity)
                 throw new InvalidOperationException(
                     $"This obstacle needs {prepared.SampleCount} surface samples at spacing {spacing} m but only {SampleCapacity - SampleCount} of {SampleCapacity} are free; raise MaxObstacleSamples or use a coarser mesh.");
+            if (FieldValueCount + prepared.FieldValueCount > FieldCapacity)
+                throw new InvalidOperationException(
+                    $"This mesh's distance field needs {prepared.FieldValueCount} values but only {FieldCapacity - FieldValueCount} of {FieldCapacity} are free; raise MaxMeshFieldValues or use fewer mesh obstacles.");
 
             used[slot] = true;
             samples[slot] = prepared.PointList;
             volumes[slot] = prepared.Volumes;
             baseDensities[slot] = prepared.BaseDensities;
+            fields[slot] = prepared.Field;
             records[slot] = new ObstacleRecord { Shape = (uint)prepared.Shape, Extents = prepared.Extents, Friction = prepared.Friction };
             SetPose(slot, pose);
             Repack();
@@ -112,6 +132,7 @@ namespace Rivulet.Core.Obstacles
             used[handle] = false;
             samples[handle] = null;
             volumes[handle] = null;
+            fields[handle] = null;
             records[handle] = default;
             Repack();
         }
@@ -123,6 +144,7 @@ namespace Rivulet.Core.Obstacles
                 used[i] = false;
                 samples[i] = null;
                 volumes[i] = null;
+                fields[i] = null;
                 records[i] = default;
             }
             Repack();
@@ -149,6 +171,7 @@ namespace Rivulet.Core.Obstacles
         {
             RecordsDirty = false;
             SamplesDirty = false;
+            FieldsDirty = false;
         }
 
         void Check(int handle)
@@ -159,7 +182,7 @@ namespace Rivulet.Core.Obstacles
 
         void Repack()
         {
-            int count = 0;
+            int count = 0, fieldValues = 0;
             ActiveCount = 0;
             for (int slot = 0; slot < Capacity; slot++)
             {
@@ -177,10 +200,32 @@ namespace Rivulet.Core.Obstacles
                         BaseDensity = baseDensities[slot][k],
                         Density = baseDensities[slot][k],
                     };
+                fieldValues = PackField(ref records[slot], fields[slot], fieldValues);
             }
             SampleCount = count;
+            FieldValueCount = fieldValues;
             RecordsDirty = true;
             SamplesDirty = true;
+            FieldsDirty = true;
+        }
+
+        /// <summary>Copies a mesh's distance field after the previous ones and points its record at it; returns the next free value.</summary>
+        int PackField(ref ObstacleRecord record, MeshDistanceField field, int offset)
+        {
+            if (field == null)
+            {
+                record.FieldCell = 0f;
+                record.FieldOffset = record.FieldSizeX = record.FieldSizeY = record.FieldSizeZ = 0u;
+                return offset;
+            }
+            Array.Copy(field.Values, 0, packedFields, offset, field.Values.Length);
+            record.FieldOrigin = field.Origin;
+            record.FieldCell = field.Cell;
+            record.FieldSizeX = (uint)field.SizeX;
+            record.FieldSizeY = (uint)field.SizeY;
+            record.FieldSizeZ = (uint)field.SizeZ;
+            record.FieldOffset = (uint)offset;
+            return offset + field.Values.Length;
         }
     }
 }

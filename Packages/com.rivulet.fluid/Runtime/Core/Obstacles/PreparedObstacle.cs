@@ -12,7 +12,7 @@ namespace Rivulet.Core.Obstacles
     public sealed class PreparedObstacle
     {
         internal PreparedObstacle(ObstacleShape shape, float friction, Vector3 extents, float spacing, float supportRadius, string kernel, float restDensity,
-            List<Vector3> points, float[] volumes, float[] baseDensities)
+            List<Vector3> points, float[] volumes, float[] baseDensities, MeshDistanceField field)
         {
             Shape = shape;
             Friction = friction;
@@ -25,6 +25,7 @@ namespace Rivulet.Core.Obstacles
             Points = points.AsReadOnly();
             Volumes = volumes;
             BaseDensities = baseDensities;
+            Field = field;
         }
 
         /// <summary>The shape and friction as they were when prepared (the description may change afterwards).</summary>
@@ -49,6 +50,11 @@ namespace Rivulet.Core.Obstacles
         public IReadOnlyList<Vector3> Points { get; }
 
         public int SampleCount => Points.Count;
+
+        /// <summary>A mesh's signed distance field (the contact safety net); null for analytic shapes.</summary>
+        public MeshDistanceField Field { get; }
+
+        public int FieldValueCount => Field?.Values.Length ?? 0;
 
         internal List<Vector3> PointList { get; }
 

@@ -27,6 +27,10 @@ namespace Rivulet.Core.Solver
         /// <summary>Surface samples all obstacles together may have.</summary>
         public int MaxObstacleSamples { get; set; } = 16384;
 
+        /// <summary>Signed-distance values all mesh obstacles together may have (a mesh takes at most
+        /// <see cref="Obstacles.MeshDistanceField.MaxNodesPerAxis"/>^3 = 8,000; 4 bytes each).</summary>
+        public int MaxMeshFieldValues { get; set; } = 65536;
+
         /// <summary>Neighbour list capacity; 0 applies the seed's rule (<see cref="Neighbours.NeighbourSearch.CapacityFor"/>).</summary>
         public int NeighbourCapacity { get; set; }
 

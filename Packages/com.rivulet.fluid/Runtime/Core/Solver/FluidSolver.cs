@@ -81,7 +81,8 @@ namespace Rivulet.Core.Solver
             context = new SolverContext(gpu, parameters, scene, layout, walls.Count, Math.Max(0, scene.MaxObstacleSamples), capacity);
             try
             {
-                var set = new ObstacleSet(Math.Max(0, scene.MaxObstacles), context.MaxObstacleSamples, parameters.Spacing, context.DensityKernel, parameters.RestDensity);
+                var set = new ObstacleSet(Math.Max(0, scene.MaxObstacles), context.MaxObstacleSamples, parameters.Spacing, context.DensityKernel, parameters.RestDensity,
+                    Math.Max(0, scene.MaxMeshFieldValues));
                 obstacles = new ObstacleStage(context, set, scene.MaxObstacles);
                 sources = new SourceStage(context);
                 statistics = context.Own(new StatisticsStage(context));

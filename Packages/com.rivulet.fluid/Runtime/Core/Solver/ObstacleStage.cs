@@ -27,6 +27,7 @@ namespace Rivulet.Core.Solver
             int sampleCapacity = Math.Max(1, context.MaxObstacleSamples);
             samples = context.Own(gpu.CreateBuffer("Rivulet.ObstacleSamples", GpuBufferType.Structured, sampleCapacity, BoundaryParticle.Stride));
             Records = context.Own(gpu.CreateBuffer("Rivulet.Obstacles", GpuBufferType.Structured, Math.Max(1, maxObstacles), ObstacleRecord.Stride));
+            Fields = context.Own(gpu.CreateBuffer("Rivulet.ObstacleFields", GpuBufferType.Structured, Math.Max(1, set.FieldCapacity), sizeof(float)));
             Forces = context.Own(gpu.CreateBuffer("Rivulet.ObstacleForces", GpuBufferType.Structured, Math.Max(1, maxObstacles), ObstacleForce.Stride));
             SampleForces = context.Own(gpu.CreateBuffer("Rivulet.SampleForces", GpuBufferType.Structured, sampleCapacity, 16));
             Program = gpu.LoadComputeProgram("Obstacles");
@@ -49,6 +50,9 @@ namespace Rivulet.Core.Solver
 
         /// <summary>One record per obstacle slot (shape, pose, velocity, its samples' range).</summary>
         public IGpuBuffer Records { get; }
+
+        /// <summary>The mesh obstacles' signed distance fields (each record's FieldOffset), the integrator's contact net.</summary>
+        public IGpuBuffer Fields { get; }
 
         /// <summary>Force and torque per obstacle slot from the last substep.</summary>
         public IGpuBuffer Forces { get; }
@@ -75,6 +79,8 @@ namespace Rivulet.Core.Solver
                 samples.SetData(Set.PackedSamples, 0, 0, Set.SampleCount);
             if (Set.RecordsDirty && Set.ActiveCount > 0)
                 Records.SetData(Set.Records, 0, 0, Set.ActiveCount);
+            if (Set.FieldsDirty && Set.FieldValueCount > 0)
+                Fields.SetData(Set.PackedFields, 0, 0, Set.FieldValueCount);
             Set.MarkUploaded();
             SetStepUniforms();
 

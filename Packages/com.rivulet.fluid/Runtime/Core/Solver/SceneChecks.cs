@@ -18,8 +18,8 @@ namespace Rivulet.Core.Solver
             }
             if (scene.FluidVelocities != null && scene.FluidVelocities.Count != scene.FluidPositions.Count)
                 problems.Add($"FluidVelocities has {scene.FluidVelocities.Count} entries for {scene.FluidPositions.Count} particles.");
-            if (scene.MaxObstacles < 0 || scene.MaxObstacleSamples < 0)
-                problems.Add("MaxObstacles and MaxObstacleSamples must not be negative.");
+            if (scene.MaxObstacles < 0 || scene.MaxObstacleSamples < 0 || scene.MaxMeshFieldValues < 0)
+                problems.Add("MaxObstacles, MaxObstacleSamples and MaxMeshFieldValues must not be negative.");
             Bounds container = scene.Container;
             float spacing = scene.Parameters?.Spacing ?? 0f;
             if (!(container.Size.X > spacing && container.Size.Y > spacing && container.Size.Z > spacing))

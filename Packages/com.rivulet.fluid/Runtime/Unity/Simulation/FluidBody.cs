@@ -89,6 +89,10 @@ namespace Rivulet.Simulation
         [Range(1, 262144)]
         [SerializeField] int maxObstacleSamples = 16384;
 
+        [Tooltip("Signed-distance values all mesh colliders' contact fields together may have (up to 8,000 per mesh, 4 bytes each).")]
+        [Range(1, 1048576)]
+        [SerializeField] int maxMeshFieldValues = 65536;
+
         [Tooltip("Start paused (use Step in the inspector, or Paused = false).")]
         [SerializeField] bool startPaused = false;
 
@@ -312,6 +316,7 @@ namespace Rivulet.Simulation
                 FluidHeight = fluid.Size.Y,
                 MaxObstacles = maxObstacles,
                 MaxObstacleSamples = maxObstacleSamples,
+                MaxMeshFieldValues = maxMeshFieldValues,
                 Warning = message => Debug.LogWarning("Rivulet: " + message, this),
             };
         }
@@ -372,6 +377,7 @@ namespace Rivulet.Simulation
             hash.Add(fillRatio);
             hash.Add(maxObstacles);
             hash.Add(maxObstacleSamples);
+            hash.Add(maxMeshFieldValues);
             if (boundary != null)
             {
                 hash.Add(boundary.Size);

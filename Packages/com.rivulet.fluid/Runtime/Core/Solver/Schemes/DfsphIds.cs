@@ -5,7 +5,7 @@ namespace Rivulet.Core.Solver
     /// <summary>Property IDs of the divergence-free scheme's kernels (beyond <see cref="SolverIds"/>), looked up once.</summary>
     sealed class DfsphIds
     {
-        public readonly int Particles, NextParticles, Neighbours, Boundary, Scalars, ScalarsIn, SortPairs, Arguments, Statistics, Obstacles,
+        public readonly int Particles, NextParticles, Neighbours, Boundary, Scalars, ScalarsIn, SortPairs, Arguments, Statistics, Obstacles, ObstacleFields,
             ReactionSources, ReactionSourcesIn, CellTable, SampleForces, ParticleCount, BoundaryCount, NeighbourCapacity, TimeStep, Tolerance,
             WarmStart, Relaxation, MinIterations, MinNeighbours, Solve, ErrorGroups, FactorEpsilon, CubicNorm, CubicSlope, SpeedLimit,
             DampingFactor, ContactDistance, ObstacleCount, SampleCount, DynamicOffset, BodyAcceleration, SurfaceTension, Viscosity,
@@ -23,6 +23,7 @@ namespace Rivulet.Core.Solver
             Arguments = gpu.PropertyToId("_Arguments");
             Statistics = gpu.PropertyToId("_Statistics");
             Obstacles = gpu.PropertyToId("_Obstacles");
+            ObstacleFields = gpu.PropertyToId("_ObstacleFields");
             ReactionSources = gpu.PropertyToId("_ReactionSources");
             ReactionSourcesIn = gpu.PropertyToId("_ReactionSourcesIn");
             CellTable = gpu.PropertyToId("_CellTable");

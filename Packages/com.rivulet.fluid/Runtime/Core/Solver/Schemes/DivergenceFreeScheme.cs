@@ -236,6 +236,7 @@ namespace Rivulet.Core.Solver
 
             advectProgram.SetBuffer(advectKernel, ids.Particles, context.Current);
             advectProgram.SetBuffer(advectKernel, ids.Obstacles, obstacles.Records);
+            advectProgram.SetBuffer(advectKernel, ids.ObstacleFields, obstacles.Fields);
             advectProgram.SetBuffer(advectKernel, ids.Statistics, context.Statistics);
             advectProgram.Dispatch(advectKernel, groups, 1, 1);
             gpu.EndMarker(substepMarker);

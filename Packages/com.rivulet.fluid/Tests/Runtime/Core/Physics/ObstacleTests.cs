@@ -58,7 +58,7 @@ namespace Rivulet.Tests.Physics
         }
 
         [TestCase(PressureSolver.Wcsph)]
-        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: 2-3 of 3584 particles end a frame inside the triangle-mesh cube (meshes have no contact safety net, and DFSPH's step is 10x longer); open in issue 'Water at game speed'")]
+        [TestCase(PressureSolver.Dfsph)]
         public void NoParticleEndsUpInsideAnyObstacle(PressureSolver kind)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
@@ -73,7 +73,7 @@ namespace Rivulet.Tests.Physics
                 (ObstacleDescription.Box(new Vector3(0.03f, 0.03f, depth)), ObstaclePose.At(new Vector3(0.18f, 0.03f, z))),
                 (ObstacleDescription.Sphere(0.03f), ObstaclePose.At(new Vector3(0.26f, 0.035f, z))),
                 (ObstacleDescription.Capsule(0.02f, depth), ObstaclePose.At(new Vector3(0.33f, 0.06f, z), Quaternion.CreateFromAxisAngle(Vector3.UnitX, MathF.PI / 2))),
-                (CubeMesh(0.025f), ObstaclePose.At(new Vector3(0.37f, 0.025f, z))),
+                (TestMeshes.CubeObstacle(0.025f), ObstaclePose.At(new Vector3(0.37f, 0.025f, z))),
             };
             foreach (var (shape, pose) in obstacles)
                 solver.AddObstacle(shape, pose);
@@ -122,18 +122,6 @@ namespace Rivulet.Tests.Physics
             Assert.That(worst, Is.EqualTo(0), "particles inside the moving box");
             Assert.That(pushed, Is.GreaterThan(0.001), "the fluid is pushed along");
             TestGpu.AssertHealthy(gpu);
-        }
-
-        static ObstacleDescription CubeMesh(float half)
-        {
-            var v = new List<Vector3>();
-            for (int i = 0; i < 8; i++)
-                v.Add(new Vector3((i & 1) == 0 ? -half : half, (i & 2) == 0 ? -half : half, (i & 4) == 0 ? -half : half));
-            int[] faces = { 0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5 };
-            var triangles = new List<int>();
-            for (int f = 0; f < faces.Length; f += 4)
-                triangles.AddRange(new[] { faces[f], faces[f + 1], faces[f + 2], faces[f], faces[f + 2], faces[f + 3] });
-            return ObstacleDescription.Mesh(v, triangles);
         }
 
         /// <summary>Whether a particle centre lies inside the obstacle's true shape (the mesh here is a cube).</summary>
