@@ -69,8 +69,8 @@ namespace Rivulet.Cli.Run
             return 0;
         }
 
-        /// <summary>--solver dfsph|wcsph (default wcsph, FluidParameters' default).</summary>
-        public static PressureSolver SolverOption(Options options) => ParseSolver(options.Text("--solver", "wcsph"), "wcsph (weakly compressible, the default) or dfsph (divergence-free)");
+        /// <summary>--solver dfsph|wcsph (default dfsph, FluidParameters' default).</summary>
+        public static PressureSolver SolverOption(Options options) => ParseSolver(options.Text("--solver", "dfsph"), "dfsph (divergence-free, the default) or wcsph (weakly compressible)");
 
         /// <summary>A solver's name on the command line; <paramref name="choices"/> completes the error "--solver takes ...".</summary>
         public static PressureSolver ParseSolver(string name, string choices) => name switch

@@ -18,7 +18,7 @@ namespace Rivulet.Cli.Scenes
         public abstract string Name { get; }
 
         /// <summary>The pressure solver the scene is built for (its rest spacing and boundary masses follow it).</summary>
-        public PressureSolver Solver { get; set; } = PressureSolver.Wcsph;
+        public PressureSolver Solver { get; set; } = PressureSolver.Dfsph;
 
         public abstract int DefaultParticles { get; }
 

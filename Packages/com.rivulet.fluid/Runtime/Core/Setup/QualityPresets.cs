@@ -81,7 +81,7 @@ namespace Rivulet.Core.Setup
         /// length of a fluid scales with r at a fixed support scale, so the rest spacing is r times that of unit radius.
         /// The rest lattice is the solver's density kernel's (poly6 for WCSPH, the cubic spline for DFSPH).
         /// </summary>
-        public static float RadiusFor(float fluidVolume, int particles, float supportScale = 4f, PressureSolver solver = PressureSolver.Wcsph)
+        public static float RadiusFor(float fluidVolume, int particles, float supportScale = 4f, PressureSolver solver = PressureSolver.Dfsph)
         {
             if (!(fluidVolume > 0f) || float.IsInfinity(fluidVolume))
                 throw new ArgumentOutOfRangeException(nameof(fluidVolume), fluidVolume, "The fluid volume must be a positive number of cubic metres.");

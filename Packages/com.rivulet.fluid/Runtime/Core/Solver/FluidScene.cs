@@ -34,7 +34,8 @@ namespace Rivulet.Core.Solver
         /// <summary>Neighbour list capacity; 0 applies the seed's rule (<see cref="Neighbours.NeighbourSearch.CapacityFor"/>).</summary>
         public int NeighbourCapacity { get; set; }
 
-        /// <summary>Use the groupshared neighbour cache in the density and force kernels (same results, different memory traffic).</summary>
+        /// <summary>Use the groupshared neighbour cache in WCSPH's density and force kernels (same results, different
+        /// memory traffic); DFSPH's kernels read the neighbour lists directly and ignore it.</summary>
         public bool NeighbourCache { get; set; }
 
         /// <summary>Called with every warning (a clamped time step, a substep cap...). Unity routes it to the console.</summary>

@@ -45,7 +45,7 @@ namespace Rivulet.Core.Solver
                 throw new ArgumentNullException(nameof(scene));
             // A device that cannot run the kernels is not a settings problem: GpuException, so callers stop
             // instead of waiting for a settings change.
-            var unsupported = GpuRequirements.Problems(gpu.Capabilities, scene.Parameters?.Solver ?? PressureSolver.Wcsph);
+            var unsupported = GpuRequirements.Problems(gpu.Capabilities, scene.Parameters?.Solver ?? PressureSolver.Dfsph);
             if (unsupported.Count > 0)
                 throw new GpuException(string.Join(" ", unsupported));
             var problems = new List<string>(scene.Parameters?.Validate() ?? new[] { "Parameters are missing." });

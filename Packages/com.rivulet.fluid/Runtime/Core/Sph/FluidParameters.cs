@@ -12,12 +12,12 @@ namespace Rivulet.Core.Sph
     public sealed class FluidParameters
     {
         /// <summary>
-        /// How pressure is computed: the seed's weakly compressible <see cref="PressureSolver.Wcsph"/> (default; the
-        /// step follows sound) or <see cref="PressureSolver.Dfsph"/> (the step follows the flow: 10-15x fewer
-        /// substeps). DFSPH is not yet the default: a resting tank does not come to rest with it (its column bounces
-        /// on the floor; see the repository README), while it matches the dam break, buoyancy and the moving box.
+        /// How pressure is computed: <see cref="PressureSolver.Dfsph"/> (default; divergence-free SPH, the step follows
+        /// the flow, 10-20x fewer substeps per simulated second) or the seed's weakly compressible
+        /// <see cref="PressureSolver.Wcsph"/> (the step follows sound; for devices without indirect dispatch, and as
+        /// the reference the tests compare with). The repository README says what each is for, with figures.
         /// </summary>
-        public PressureSolver Solver { get; set; } = PressureSolver.Wcsph;
+        public PressureSolver Solver { get; set; } = PressureSolver.Dfsph;
 
         /// <summary>Half the particle spacing (m). Spacing = 2 r; particle mass = rho0 spacing^3.</summary>
         public float ParticleRadius { get; set; } = 0.025f;

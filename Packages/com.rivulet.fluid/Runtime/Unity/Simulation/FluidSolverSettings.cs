@@ -12,11 +12,11 @@ namespace Rivulet.Simulation
     [Serializable]
     public sealed class FluidSolverSettings
     {
-        [Tooltip("WCSPH (default): the seed's weakly compressible scheme, its step bounded by sound (many substeps). DFSPH (preview): the step follows the flow, 10-15x fewer substeps, but a resting tank does not yet settle with it. Changing it rebuilds the simulation.")]
-        [SerializeField] PressureSolver solver = PressureSolver.Wcsph;
+        [Tooltip("DFSPH (default): divergence-free SPH, the step follows the flow, 10-20x fewer substeps than WCSPH, so the water keeps real time. WCSPH: the seed's weakly compressible scheme, its step bounded by sound (slow motion at game frame rates); for devices without indirect dispatch. Changing it rebuilds the simulation.")]
+        [SerializeField] PressureSolver solver = PressureSolver.Dfsph;
 
         [Tooltip("When a frame needs more substeps than the cap: Keep Real Time (DFSPH only) stretches them over the frame and clamps the fastest particles to what the step allows; Accurate keeps each substep stable and lets the fluid run in slow motion.")]
-        [SerializeField] TimePolicy timePolicy = TimePolicy.Accurate;
+        [SerializeField] TimePolicy timePolicy = TimePolicy.KeepRealTime;
 
         [Tooltip("DFSPH's step factor lambda: dt = lambda x particle diameter / fastest speed. 0.4 is the default; lower is more accurate and costs more substeps.")]
         [Range(0.05f, 1f)]

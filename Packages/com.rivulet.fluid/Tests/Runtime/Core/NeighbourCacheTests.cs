@@ -4,10 +4,12 @@ using NUnit.Framework;
 using Rivulet.Core.Gpu;
 using Rivulet.Core.Setup.Scenes;
 using Rivulet.Core.Solver;
+using Rivulet.Core.Sph;
 
 namespace Rivulet.Tests
 {
-    /// <summary>The groupshared neighbour cache of the density and force kernels gives bit-for-bit the plain path's results.</summary>
+    /// <summary>The groupshared neighbour cache of the weakly compressible density and force kernels (the only ones
+    /// that have it) gives bit-for-bit the plain path's results.</summary>
     public sealed class NeighbourCacheTests : GpuTest
     {
         [Test]
@@ -15,7 +17,7 @@ namespace Rivulet.Tests
         {
             FluidParticle[] Run(bool cache)
             {
-                FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 10, tankLength: 3f);
+                FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 10, tankLength: 3f, new FluidParameters { Solver = PressureSolver.Wcsph });
                 scene.NeighbourCache = cache;
                 using var solver = new FluidSolver(Gpu, scene);
                 solver.ApplyImpulse(new Vector3(0.05f, 0.05f, scene.Container.Center.Z), 0.08f, 1f);

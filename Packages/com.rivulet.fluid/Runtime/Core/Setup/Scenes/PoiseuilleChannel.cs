@@ -16,7 +16,7 @@ namespace Rivulet.Core.Setup.Scenes
     {
         public const int PeriodicLayers = 7;
 
-        public static FluidScene Create(float width = 1e-3f, int particlesAcross = 20, float force = 1e-4f, float viscosity = 1e-6f, PressureSolver solver = PressureSolver.Wcsph)
+        public static FluidScene Create(float width = 1e-3f, int particlesAcross = 20, float force = 1e-4f, float viscosity = 1e-6f, PressureSolver solver = PressureSolver.Dfsph)
         {
             if (!(width > 0) || particlesAcross < 6 || !(force > 0) || !(viscosity > 0))
                 throw new ArgumentException("A Poiseuille channel needs a positive width, force and viscosity and at least 6 particles across.");
