@@ -52,6 +52,18 @@ namespace Rivulet.Tests
         }
 
         [Test]
+        public void ANonFiniteVertexAndItsTriangleAreLeftOut()
+        {
+            var (vertices, triangles) = TestMeshes.Cube(Half);
+            MeshDistanceField clean = MeshDistanceField.Build(vertices, triangles, Spacing);
+            vertices.Add(new Vector3(float.NaN, 0f, float.PositiveInfinity));
+            triangles.AddRange(new[] { 0, 1, vertices.Count - 1 });
+            MeshDistanceField field = MeshDistanceField.Build(vertices, triangles, Spacing);
+            Assert.That(field.Origin, Is.EqualTo(clean.Origin));
+            Assert.That(field.Values, Is.EqualTo(clean.Values), "the same field as the cube's");
+        }
+
+        [Test]
         public void ALargeMeshIsCoveredByAtMostTheMaximumNodes()
         {
             var (vertices, triangles) = TestMeshes.Cube(1f);
