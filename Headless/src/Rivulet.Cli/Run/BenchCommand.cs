@@ -53,16 +53,16 @@ namespace Rivulet.Cli.Run
             foreach (string name in scenes)
                 foreach (int count in counts)
                 {
-                    var perSolver = new Dictionary<PressureSolver, double>();
+                    var perSolver = new Dictionary<PressureSolver, (double Cost, int Particles)>();
                     foreach (PressureSolver solverKind in solvers)
                     {
                         var row = RunOne(name, count, solverKind, seconds, device, output);
                         deviceName = (string)row["device"];
-                        perSolver[solverKind] = (double)row["ms_per_simulated_s_wall"];
+                        perSolver[solverKind] = ((double)row["ms_per_simulated_s_wall"], Convert.ToInt32(row["particles"]));
                         rows.Add(row);
                     }
                     if (perSolver.Count == 2)
-                        output.WriteLine($"{"",10} WCSPH / DFSPH per simulated second: {perSolver[PressureSolver.Wcsph] / perSolver[PressureSolver.Dfsph]:F1}x");
+                        output.WriteLine(CostRatio(perSolver[PressureSolver.Wcsph], perSolver[PressureSolver.Dfsph]));
                 }
             foreach (var group in rows.GroupBy(r => ((string)r["scene"], (string)r["solver"])).Where(g => g.Count() >= 2))
             {
@@ -75,6 +75,22 @@ namespace Rivulet.Cli.Run
             File.WriteAllText(Path.Combine(outputFolder, "bench.json"), JsonSerializer.Serialize(json, new JsonSerializerOptions { WriteIndented = true }));
             output.WriteLine($"bench.json in {outputFolder}");
             return 0;
+        }
+
+        /// <summary>
+        /// WCSPH's cost per simulated second over DFSPH's, as measured and per particle: each scene rounds the wanted
+        /// count to its own lattice, whose spacing differs per solver, so the two runs may hold different N; per
+        /// particle is the comparison at equal N while a substep's cost grows about linearly with N (the fitted
+        /// exponent below says how closely).
+        /// </summary>
+        static string CostRatio((double Cost, int Particles) wcsph, (double Cost, int Particles) dfsph)
+        {
+            double measured = wcsph.Cost / dfsph.Cost;
+            string line = $"{"",10} WCSPH / DFSPH per simulated second: {measured:F1}x";
+            if (wcsph.Particles == dfsph.Particles)
+                return line;
+            double perParticle = measured * dfsph.Particles / wcsph.Particles;
+            return line + $" ({wcsph.Particles} vs {dfsph.Particles} particles; per particle, i.e. at equal N: {perParticle:F1}x)";
         }
 
         static int[] Counts(string text) => text.Split(',', StringSplitOptions.RemoveEmptyEntries).Select(c =>

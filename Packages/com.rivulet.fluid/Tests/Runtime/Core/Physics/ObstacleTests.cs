@@ -21,7 +21,7 @@ namespace Rivulet.Tests.Physics
     public sealed class ObstacleTests
     {
         [TestCase(PressureSolver.Wcsph)]
-        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: the tank now settles and the force is steady (31-41 N per frame), but its mean reads low: 36.2 N against rho0 g V = 39.2 N (-7.8%; the limit is 5%); open in issue 'Water at game speed'")]
+        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: the force reads 5.5-7.8% low across runs (37.1 N against rho0 g V = 39.2 N on 2026-12-17, WCSPH -4.5% in the same probe; the limit is 5%). Per face: under the box the samples feel the hydrostatic pressure at the true face (2,375 Pa against 2,374), above it 4% more (1,449 against 1,393 Pa), and the edges carry less; open in issue 'Water at game speed'")]
         public void ASubmergedBoxFeelsTheBuoyancyOfItsVolume(PressureSolver kind)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
