@@ -13,7 +13,7 @@ namespace Rivulet.Cli.Scenes
     /// <summary>A scene `rivulet run` can simulate: how to build it, what happens during it, how to look at it.</summary>
     public abstract class RunnerScene
     {
-        public static readonly IReadOnlyList<string> Names = new[] { "explosion", "wave", "dam-break", "hydrostatic" };
+        public static readonly IReadOnlyList<string> Names = new[] { "explosion", "wave", "dam-break", "hydrostatic", "prefab-explosion", "prefab-wave", "prefab-dam-break" };
 
         public abstract string Name { get; }
 
@@ -49,6 +49,9 @@ namespace Rivulet.Cli.Scenes
             "wave" => new WaveScene(),
             "dam-break" => new DamBreakScene(),
             "hydrostatic" => new HydrostaticScene(),
+            "prefab-explosion" => new PrefabScene(PrefabScene.Event.Explosion),
+            "prefab-wave" => new PrefabScene(PrefabScene.Event.Wave),
+            "prefab-dam-break" => new PrefabScene(PrefabScene.Event.DamBreak),
             _ => throw new UsageException($"unknown scene '{name}'; scenes are {string.Join(", ", Names)}."),
         };
 
