@@ -10,7 +10,7 @@ namespace Rivulet.Cli.Scenes
     /// The Fluid Body prefab's defaults, where issue "Water at game speed" sets its speed targets: a 2 x 1.5 x 2 m
     /// boundary, 1 x 0.6 x 1 m of fluid cut into Medium's 16,384 particles, 60 FPS frames under Medium's cap of 8
     /// substeps. Three events: the prefab's own start (the fluid box 0.1 m above the floor, centred, as the
-    /// prefab's fluid offset puts it) with an impulse fired inside it, the same start pushed sideways as a wave, and
+    /// prefab's fluid offset puts it) with an impulse fired inside it, the same start given the seed's wave push, and
     /// a 3D dam break (the fluid against one wall, released).
     /// </summary>
     public sealed class PrefabScene : RunnerScene
@@ -65,18 +65,18 @@ namespace Rivulet.Cli.Scenes
         {
             if (fired)
                 return;
-            float speed = MathF.Sqrt(2f * solver.Parameters.Gravity.Length() * FluidSize.Y);
             if (what == Event.Wave)
             {
-                // A sideways push of the whole volume at the speed a fall from its own height gives.
-                solver.ApplyWave(Fluid.Expand(0.05f), new Vector3(speed, 0f, 0f));
+                // The seed's wave push (the wave scene's velocity) given to the whole volume.
+                solver.ApplyWave(Fluid.Expand(0.05f), WaveScene.Push);
                 fired = true;
             }
             else if (what == Event.Explosion && time >= 0.3)
             {
                 // After the prefab's 0.1 m drop has landed: the explosion scene's push, scaled to this fluid's height.
                 Bounds fluid = Fluid;
-                solver.ApplyImpulse(new Vector3(fluid.Center.X, PrefabDrop + 0.3f * FluidSize.Y, fluid.Center.Z), 0.35f * FluidSize.Y, 1.8f * speed);
+                float speed = 1.8f * MathF.Sqrt(2f * solver.Parameters.Gravity.Length() * FluidSize.Y);
+                solver.ApplyImpulse(new Vector3(fluid.Center.X, PrefabDrop + 0.3f * FluidSize.Y, fluid.Center.Z), 0.35f * FluidSize.Y, speed);
                 fired = true;
             }
         }

@@ -107,6 +107,9 @@ namespace Rivulet.Cli.Scenes
         static readonly Bounds Fluid = Bounds.FromMinMax(Vector3.Zero, new Vector3(0.5f, 0.3f, 0.5f));
         bool pushed;
 
+        /// <summary>The seed's push (m/s): towards the obstacles, a little upwards.</summary>
+        public static readonly Vector3 Push = new Vector3(2.2f, 0.3f, 0f);
+
         public override string Name => "wave";
 
         public override int DefaultParticles => 20000;
@@ -138,7 +141,7 @@ namespace Rivulet.Cli.Scenes
             if (pushed)
                 return;
             pushed = true;
-            solver.ApplyWave(Fluid.Expand(0.05f), new Vector3(2.2f, 0.3f, 0f));
+            solver.ApplyWave(Fluid.Expand(0.05f), Push);
         }
 
         /// <summary>A closed wedge (triangle mesh): the seed's wave hits an obstacle mesh.</summary>
