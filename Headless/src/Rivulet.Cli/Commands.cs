@@ -13,7 +13,8 @@ namespace Rivulet.Cli
     {
         public const string Usage =
             "usage: rivulet <command> [options]\n" +
-            "  run <explosion|wave|dam-break|hydrostatic> [--particles N | --radius R] [--seconds S] [--substeps K]\n" +
+            "  run <explosion|wave|dam-break|hydrostatic|prefab-explosion|prefab-wave|prefab-dam-break>\n" +
+            "      [--particles N | --radius R] [--seconds S] [--substeps K]\n" +
             "      [--fps F] [--device D] [--out DIR] [--seed N] [--snapshots t1,t2,...] [--width W] [--height H] [--validation]\n" +
             "      [--render surface|points] [--solver dfsph|wcsph] [--time accurate|realtime]\n" +
             "                          simulate a scene; write frames (the package's surface passes, or CPU points), series.csv,\n" +
