@@ -14,8 +14,9 @@ namespace Rivulet.Core.Obstacles
     /// Oosterom and Strackee 1983), inside where |w| >= 1/2, so a mesh with a few holes or mixed winding still has
     /// an inside. Nodes are one particle spacing apart (coarser for meshes larger than <see cref="MaxNodesPerAxis"/>
     /// spacings), and the grid reaches <see cref="PaddingCells"/> cells past the bounding box so the distance is
-    /// known where contact starts. Building costs nodes x triangles: a few ms for a cube, about a second for a
-    /// 5,000-triangle mesh (it runs in <see cref="ObstacleSet.Prepare"/>, which may run on a worker thread).
+    /// known where contact starts. Building costs nodes x triangles: a few ms for a cube, 2.5 s for a 5,000-triangle
+    /// sphere at 8,000 nodes (.NET 10 on a 2-core VM; Mono is slower). It runs in <see cref="ObstacleSet.Prepare"/>,
+    /// which may run on a worker thread.
     /// </summary>
     public sealed class MeshDistanceField
     {
