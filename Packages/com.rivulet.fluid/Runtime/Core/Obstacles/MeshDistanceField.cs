@@ -52,14 +52,9 @@ namespace Rivulet.Core.Obstacles
         {
             if (!(spacing > 0f) || !float.IsFinite(spacing))
                 throw new ArgumentException($"The distance field's spacing must be positive and finite (got {spacing}).", nameof(spacing));
-            // Non-finite vertices (which MeshSampler skips with their triangles) stay out of the bounds.
-            var finite = new List<Vector3>(vertices.Count);
-            foreach (Vector3 v in vertices)
-                if (float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z))
-                    finite.Add(v);
-            if (finite.Count == 0)
+            var (center, half) = MeshSampler.Bounds(vertices);
+            if (half.X < 0f)
                 throw new ArgumentException("The obstacle mesh has no finite vertex.", nameof(vertices));
-            var (center, half) = MeshSampler.Bounds(finite);
             float longest = 2f * MathF.Max(half.X, MathF.Max(half.Y, half.Z));
             float cell = MathF.Max(spacing, longest / (MaxNodesPerAxis - 1 - 2 * PaddingCells));
             int Nodes(float halfSize) => Math.Min(MaxNodesPerAxis, (int)MathF.Ceiling(2f * halfSize / cell - 1e-4f) + 1 + 2 * PaddingCells);

@@ -62,12 +62,17 @@ namespace Rivulet.Core.Obstacles
             return points;
         }
 
-        /// <summary>The mesh's local bounding box half sizes and centre.</summary>
+        /// <summary>
+        /// The mesh's local bounding box half sizes and centre, over its finite vertices (a non-finite one is skipped
+        /// with its triangles, as <see cref="Sample"/> skips them); with none, the half sizes are negative.
+        /// </summary>
         public static (Vector3 Center, Vector3 HalfSize) Bounds(IReadOnlyList<Vector3> vertices)
         {
             Vector3 min = new Vector3(float.MaxValue), max = new Vector3(float.MinValue);
             foreach (Vector3 v in vertices)
             {
+                if (!(float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z)))
+                    continue;
                 min = Vector3.Min(min, v);
                 max = Vector3.Max(max, v);
             }
