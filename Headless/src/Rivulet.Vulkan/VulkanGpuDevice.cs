@@ -232,6 +232,9 @@ namespace Rivulet.Vulkan
             Context.Dispose();
         }
 
+        /// <summary>Whether <see cref="Dispose"/> has run.</summary>
+        public bool IsDisposed => disposed;
+
         /// <summary>Names of buffers still alive when the device was disposed: a leak in the code that made them.</summary>
         public IReadOnlyList<string> LeakedBuffers { get; private set; } = Array.Empty<string>();
     }

@@ -29,7 +29,11 @@ namespace Rivulet.Tests.Host
                 DebugCounters = false,
             });
 
-        /// <summary>Disposes a test's device, then asserts the validation layer said nothing and no Vulkan object outlived it.</summary>
+        /// <summary>
+        /// Disposes a test's device, then asserts the validation layer said nothing, the test had released every buffer
+        /// and render target itself (the device frees forgotten ones, so only its list of them shows a leak) and no
+        /// Vulkan object outlived the device.
+        /// </summary>
         public static void CloseClean(VulkanGpuDevice gpu)
         {
             if (gpu == null)
@@ -37,6 +41,8 @@ namespace Rivulet.Tests.Host
             string[] messages = gpu.ValidationMessages.ToArray();
             gpu.Dispose();
             Assert.That(messages, Is.Empty, "validation messages");
+            Assert.That(gpu.LeakedBuffers, Is.Empty, "buffers the test never released");
+            Assert.That(gpu.LeakedRenderTargets, Is.Empty, "render targets the test never released");
             Assert.That(gpu.Context.Objects.Live, Is.EqualTo(0), string.Join(", ", gpu.Context.Objects.Describe()));
         }
     }

@@ -51,9 +51,17 @@ namespace Rivulet.Core.Grid
             clearSetsId = gpu.PropertyToId("_ClearSets");
             rangeSetId = gpu.PropertyToId("_RangeSet");
 
-            CellTable = gpu.CreateBuffer("Rivulet.CellTable", GpuBufferType.Structured, layout.CellCount * SetCount, 8);
-            fluidPairs = gpu.CreateBuffer("Rivulet.FluidSortPairs", GpuBufferType.Structured, BitonicSort.PaddedCount(Math.Max(1, maxFluid)), SortPair.Stride);
-            boundaryPairs = gpu.CreateBuffer("Rivulet.BoundarySortPairs", GpuBufferType.Structured, BitonicSort.PaddedCount(Math.Max(1, maxBoundarySet)), SortPair.Stride);
+            try
+            {
+                CellTable = gpu.CreateBuffer("Rivulet.CellTable", GpuBufferType.Structured, layout.CellCount * SetCount, 8);
+                fluidPairs = gpu.CreateBuffer("Rivulet.FluidSortPairs", GpuBufferType.Structured, BitonicSort.PaddedCount(Math.Max(1, maxFluid)), SortPair.Stride);
+                boundaryPairs = gpu.CreateBuffer("Rivulet.BoundarySortPairs", GpuBufferType.Structured, BitonicSort.PaddedCount(Math.Max(1, maxBoundarySet)), SortPair.Stride);
+            }
+            catch
+            {
+                Dispose();   // the caller never receives this object, so it cannot release what was made
+                throw;
+            }
             GridUniforms.Apply(program, gpu, layout);
             Clear((1 << SetCount) - 1);
         }
@@ -142,9 +150,9 @@ namespace Rivulet.Core.Grid
             if (disposed)
                 return;
             disposed = true;
-            CellTable.Dispose();
-            fluidPairs.Dispose();
-            boundaryPairs.Dispose();
+            CellTable?.Dispose();
+            fluidPairs?.Dispose();
+            boundaryPairs?.Dispose();
         }
     }
 }

@@ -45,12 +45,21 @@ namespace Rivulet.Core.Scan
 
             var levels = new List<IGpuBuffer>();
             int count = maxCount;
-            do
+            try
             {
-                count = DispatchSize.GroupsFor(count, ElementsPerGroup);
-                levels.Add(gpu.CreateBuffer($"PrefixSum.GroupSums{levels.Count}", GpuBufferType.Structured, count, sizeof(uint)));
+                do
+                {
+                    count = DispatchSize.GroupsFor(count, ElementsPerGroup);
+                    levels.Add(gpu.CreateBuffer($"PrefixSum.GroupSums{levels.Count}", GpuBufferType.Structured, count, sizeof(uint)));
+                }
+                while (count > 1);
             }
-            while (count > 1);
+            catch
+            {
+                foreach (IGpuBuffer level in levels)
+                    level.Dispose();   // the caller never receives this object
+                throw;
+            }
             groupSums = levels.ToArray();
         }
 

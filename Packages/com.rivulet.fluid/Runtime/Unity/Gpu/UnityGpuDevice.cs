@@ -107,12 +107,22 @@ namespace Rivulet.Gpu
                 throw new ObjectDisposedException(nameof(UnityGpuDevice));
         }
 
+        /// <summary>Whether <see cref="Dispose"/> has run.</summary>
+        public bool IsDisposed => disposed;
+
+        /// <summary>Names of the buffers still alive when the device was disposed: leaks in the code that made them.</summary>
+        public IReadOnlyList<string> LeakedBuffers { get; private set; } = Array.Empty<string>();
+
         /// <summary>Releases every buffer still alive, so a disabled or destroyed component leaks nothing.</summary>
         public void Dispose()
         {
             if (disposed)
                 return;
             disposed = true;
+            var leaked = new string[buffers.Count];
+            for (int i = 0; i < leaked.Length; i++)
+                leaked[i] = buffers[i].Name;
+            LeakedBuffers = leaked;
             for (int i = buffers.Count - 1; i >= 0; i--)
                 buffers[i].Dispose();
             programs.Clear();

@@ -145,6 +145,12 @@ namespace Rivulet.Simulation
         /// <summary>GPU memory the simulation's buffers take, in bytes.</summary>
         public long GpuMemoryBytes => device?.AllocatedBytes ?? 0;
 
+        /// <summary>
+        /// Buffers the device still held at the last release once the solver and the render copy had released theirs,
+        /// just before the device itself was disposed: 0 unless something leaks (the device would free them anyway).
+        /// </summary>
+        public int BuffersLeftAtRelease { get; private set; }
+
         public bool Paused { get; set; }
 
         public FluidQuality Quality => quality;
@@ -273,7 +279,10 @@ namespace Rivulet.Simulation
                 SolverReleasing?.Invoke(this);
             solver?.Dispose();
             solver = null;
-            renderParticles = null;   // owned by the device, released below
+            renderParticles?.Dispose();
+            renderParticles = null;
+            if (device != null)
+                BuffersLeftAtRelease = device.LiveBufferCount;
             device?.Dispose();
             device = null;
         }

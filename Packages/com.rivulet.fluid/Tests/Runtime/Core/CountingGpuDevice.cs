@@ -21,12 +21,17 @@ namespace Rivulet.Tests
 
         public int ProgramsLoaded { get; private set; }
 
+        /// <summary>When positive, the buffer request with this number (1 = the first) throws a <see cref="GpuException"/> instead: a device that runs out part-way.</summary>
+        public int FailAtBuffer { get; set; }
+
         public GpuCapabilities Capabilities => inner.Capabilities;
 
         public int PropertyToId(string name) => inner.PropertyToId(name);
 
         public IGpuBuffer CreateBuffer(string name, GpuBufferType type, int count, int stride)
         {
+            if (FailAtBuffer > 0 && BuffersCreated + 1 == FailAtBuffer)
+                throw new GpuException($"injected failure at buffer {FailAtBuffer} ('{name}')");
             IGpuBuffer buffer = inner.CreateBuffer(name, type, count, stride);
             BuffersCreated++;
             LiveBuffers++;

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using NUnit.Framework;
 using Rivulet.Core.Gpu;
 
@@ -28,14 +29,55 @@ namespace Rivulet.Tests
         /// <summary>Validation-layer messages so far (empty where there is no validation layer).</summary>
         public static Func<IGpuDevice, string[]> ValidationMessages { get; set; }
 
+        /// <summary>
+        /// Whether the device was disposed, and the names of the buffers and render targets it still held then (the
+        /// ones it had to release itself: a leak in the code that made them). Null where the device cannot tell.
+        /// </summary>
+        public static Func<IGpuDevice, (bool Disposed, IReadOnlyList<string> Leaked)?> DisposalReport { get; set; }
+
+        /// <summary>Objects the device holds right now (Vulkan: every live Vulkan object; Unity: live buffers).</summary>
+        public static Func<IGpuDevice, int> LiveObjects { get; set; }
+
+        static readonly List<IGpuDevice> opened = new List<IGpuDevice>();
+
         public static IGpuDevice Create()
         {
             if (CreateDevice == null)
                 Assert.Ignore("No GPU device factory was installed for this test environment.");
-            return CreateDevice();
+            return Opened(CreateDevice());
         }
 
-        public static IGpuDevice CreateForPhysics() => CreatePhysicsDevice != null ? CreatePhysicsDevice() : Create();
+        public static IGpuDevice CreateForPhysics() => CreatePhysicsDevice != null ? Opened(CreatePhysicsDevice()) : Create();
+
+        static IGpuDevice Opened(IGpuDevice device)
+        {
+            opened.Add(device);
+            return device;
+        }
+
+        /// <summary>
+        /// Closes the devices the test opened (<see cref="GpuLeakCheckAttribute"/> calls this after each test): disposes
+        /// any the test left open, and returns one line per problem: a device left open, resources left in a device.
+        /// </summary>
+        public static List<string> CloseOpenedDevices()
+        {
+            var problems = new List<string>();
+            foreach (IGpuDevice device in opened)
+            {
+                var before = DisposalReport?.Invoke(device);
+                if (before.HasValue && !before.Value.Disposed)
+                    problems.Add($"the test did not dispose its device ({device.Capabilities.DeviceName})");
+                device.Dispose();
+                var after = DisposalReport?.Invoke(device);
+                if (after.HasValue && after.Value.Leaked.Count > 0)
+                    problems.Add($"left in the device when it was disposed (nothing released them): {string.Join(", ", after.Value.Leaked)}");
+            }
+            opened.Clear();
+            return problems;
+        }
+
+        /// <summary>Forgets devices opened before a test started (a fixture's own devices are not the test's).</summary>
+        public static void ForgetOpenedDevices() => opened.Clear();
 
         /// <summary>Asserts that nothing went out of bounds, no loop came near lavapipe's cap, and validation stayed silent.</summary>
         public static void AssertHealthy(IGpuDevice device)

@@ -71,7 +71,9 @@ namespace Rivulet.Tests
 
                 body.enabled = false;
                 Assert.That(body.Solver, Is.Null);
-                Assert.That(body.GpuMemoryBytes, Is.Zero, "buffers released on disable");
+                // Counted before the device is disposed (it would free leftovers itself, and GpuMemoryBytes reads 0
+                // once it is gone, whatever happened).
+                Assert.That(body.BuffersLeftAtRelease, Is.Zero, "buffers still in the device after the solver and the render copy were released");
             }
             finally
             {

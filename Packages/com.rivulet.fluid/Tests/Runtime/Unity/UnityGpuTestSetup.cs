@@ -16,7 +16,11 @@ public sealed class UnityGpuTestSetup
 #if UNITY_EDITOR
         FluidShaderLibrary library = UnityEditor.AssetDatabase.LoadAssetAtPath<FluidShaderLibrary>(FluidShaderLibrary.PackageAssetPath);
         if (library != null && SystemInfo.supportsComputeShaders)
+        {
             TestGpu.CreateDevice = () => new UnityGpuDevice(library);
+            TestGpu.DisposalReport = device => device is UnityGpuDevice unity ? (unity.IsDisposed, unity.LeakedBuffers) : ((bool, System.Collections.Generic.IReadOnlyList<string>)?)null;
+            TestGpu.LiveObjects = device => ((UnityGpuDevice)device).LiveBufferCount;
+        }
 #endif
     }
 }
