@@ -28,7 +28,7 @@ namespace Rivulet.Cli.Run
     {
         public const string SnapshotColumns = "id,x,y,z,vx,vy,vz,density";
         public const string SeriesColumns = "time,substeps,kinetic_energy,density_error_mean,density_error_max,neighbour_overflow,escaped,front,"
-            + "frame_substeps,time_step,planned_time_step,realtime_fraction_60fps,divergence_iterations,density_iterations,solves_at_cap,clamped,compression_mean";
+            + "frame_substeps,time_step,planned_time_step,realtime_fraction_60fps,divergence_iterations,density_iterations,solves_at_cap,clamped,compression_mean,planned_speed";
 
         public static int Execute(string[] args, TextWriter output, TextWriter errors)
         {
@@ -178,7 +178,7 @@ namespace Rivulet.Cli.Run
                 series.Append(string.Create(CultureInfo.InvariantCulture,
                     $"{solver.SimulatedTime:F5},{solver.SubstepCount},{kinetic:E5},{meanError:E5},{maxError:E5},{stats.NeighbourOverflows},{stats.Escapes},{front},"
                     + $"{lastReport.Substeps},{lastReport.TimeStep:E4},{lastReport.PlannedTimeStep:E4},{GameSpeedMeter.RealTimeFraction(lastReport, meter.SubstepCap):F4},"
-                    + $"{stats.DivergenceIterations},{stats.DensityIterations},{stats.DivergenceSolvesAtCap + stats.DensitySolvesAtCap},{stats.ClampedParticleSteps},{stats.CompressionMean:E4}\n"));
+                    + $"{stats.DivergenceIterations},{stats.DensityIterations},{stats.DivergenceSolvesAtCap + stats.DensitySolvesAtCap},{stats.ClampedParticleSteps},{stats.CompressionMean:E4},{lastReport.PlannedSpeed:F4}\n"));
 
                 string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}";
                 int obstacleCount = solver.Obstacles.SampleCount;
