@@ -186,6 +186,7 @@ namespace Rivulet.Core.Solver
         /// </summary>
         public void SetParameters(FluidParameters value)
         {
+            ThrowIfDisposed();
             if (value == null)
                 throw new ArgumentNullException(nameof(value));
             var problems = new List<string>(value.Validate());
@@ -255,12 +256,12 @@ namespace Rivulet.Core.Solver
         }
 
         /// <summary>The explosion: particles within <paramref name="radius"/> of <paramref name="center"/> get a radial velocity falling from <paramref name="speed"/> at the centre to 0. Applied at the next substep.</summary>
-        public void ApplyImpulse(Vector3 center, float radius, float speed) => sources.Impulse(center, radius, speed);
+        public void ApplyImpulse(Vector3 center, float radius, float speed) => Live().sources.Impulse(center, radius, speed);
 
         /// <summary>The wave push: particles inside <paramref name="region"/> are given <paramref name="velocity"/> at the next substep.</summary>
-        public void ApplyWave(Bounds region, Vector3 velocity) => sources.Wave(region, velocity);
+        public void ApplyWave(Bounds region, Vector3 velocity) => Live().sources.Wave(region, velocity);
 
-        public int AddObstacle(ObstacleDescription description, ObstaclePose pose) => obstacles.Set.Add(description, pose);
+        public int AddObstacle(ObstacleDescription description, ObstaclePose pose) => Live().obstacles.Set.Add(description, pose);
 
         /// <summary>
         /// The costly half of <see cref="AddObstacle(ObstacleDescription, ObstaclePose)"/> (surface sampling and
@@ -269,15 +270,16 @@ namespace Rivulet.Core.Solver
         /// </summary>
         public PreparedObstacle PrepareObstacle(ObstacleDescription description) => obstacles.Set.Prepare(description);
 
-        public int AddObstacle(PreparedObstacle prepared, ObstaclePose pose) => obstacles.Set.Add(prepared, pose);
+        public int AddObstacle(PreparedObstacle prepared, ObstaclePose pose) => Live().obstacles.Set.Add(prepared, pose);
 
-        public void SetObstaclePose(int handle, ObstaclePose pose) => obstacles.Set.SetPose(handle, pose);
+        public void SetObstaclePose(int handle, ObstaclePose pose) => Live().obstacles.Set.SetPose(handle, pose);
 
-        public void RemoveObstacle(int handle) => obstacles.Set.Remove(handle);
+        public void RemoveObstacle(int handle) => Live().obstacles.Set.Remove(handle);
 
         /// <summary>Reads the particles back (a stall: tools and tests only). Order is cell order; use Id for identity.</summary>
         public void ReadParticles(FluidParticle[] into)
         {
+            ThrowIfDisposed();
             if (into == null || into.Length < ParticleCount)
                 throw new ArgumentException($"The array must hold {ParticleCount} particles.", nameof(into));
             context.Current.GetData(into, 0, 0, ParticleCount);
@@ -286,13 +288,14 @@ namespace Rivulet.Core.Solver
         /// <summary>Reads the per-obstacle forces of the last substep (a stall; Unity reads them asynchronously).</summary>
         public void ReadObstacleForces(ObstacleForce[] into)
         {
+            ThrowIfDisposed();
             if (into == null || into.Length < obstacles.Forces.Count)
                 throw new ArgumentException($"The array must hold {obstacles.Forces.Count} forces.", nameof(into));
             obstacles.Forces.GetData(into, 0, 0, obstacles.Forces.Count);
         }
 
         /// <summary>Reads and resets the GPU counters (a stall).</summary>
-        public SolverStatistics ReadStatistics() => statistics.ReadAndReset();
+        public SolverStatistics ReadStatistics() => Live().statistics.ReadAndReset();
 
         void ApplyParameters()
         {
@@ -325,7 +328,14 @@ namespace Rivulet.Core.Solver
         void ThrowIfDisposed()
         {
             if (disposed)
-                throw new ObjectDisposedException(nameof(FluidSolver));
+                throw new ObjectDisposedException(nameof(FluidSolver), "This FluidSolver was disposed; create a new one.");
+        }
+
+        /// <summary>This solver, after checking it was not disposed (for the one-line members).</summary>
+        FluidSolver Live()
+        {
+            ThrowIfDisposed();
+            return this;
         }
 
         public void Dispose()

@@ -11,8 +11,14 @@ namespace Rivulet.Tests
     public sealed class CountingGpuDevice : IGpuDevice
     {
         readonly IGpuDevice inner;
+        readonly GpuCapabilities capabilities;
 
-        public CountingGpuDevice(IGpuDevice inner) => this.inner = inner;
+        /// <param name="capabilities">What the device claims instead of the real one's (a device that lacks a feature); null for the real one's.</param>
+        public CountingGpuDevice(IGpuDevice inner, GpuCapabilities capabilities = null)
+        {
+            this.inner = inner;
+            this.capabilities = capabilities;
+        }
 
         public int BuffersCreated { get; private set; }
 
@@ -24,7 +30,7 @@ namespace Rivulet.Tests
         /// <summary>When positive, the buffer request with this number (1 = the first) throws a <see cref="GpuException"/> instead: a device that runs out part-way.</summary>
         public int FailAtBuffer { get; set; }
 
-        public GpuCapabilities Capabilities => inner.Capabilities;
+        public GpuCapabilities Capabilities => capabilities ?? inner.Capabilities;
 
         public int PropertyToId(string name) => inner.PropertyToId(name);
 
