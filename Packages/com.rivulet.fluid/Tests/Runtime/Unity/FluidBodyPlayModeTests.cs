@@ -1,6 +1,7 @@
 using System.Collections;
 using NUnit.Framework;
 using Rivulet.Core.Gpu;
+using Rivulet.Core.Solver;
 using Rivulet.Simulation;
 using UnityEngine;
 using UnityEngine.Profiling;
@@ -13,8 +14,8 @@ namespace Rivulet.Tests
 {
     /// <summary>
     /// PlayMode: the package's prefab in a scene runs 60 frames without NaN, keeps every particle inside its
-    /// bounds, allocates nothing managed per frame once running (the profiler's GC.Alloc recorder), and releases
-    /// its GPU memory when disabled. Needs a device with compute shaders.
+    /// bounds, allocates nothing managed in a frame's own work once running (a GC.Alloc recorder
+    /// enabled around Advance and the health update only, checked against an allocating control), and leaves no buffer in its device when disabled. Needs a device with compute shaders.
     /// </summary>
     public sealed class FluidBodyPlayModeTests
     {
@@ -46,19 +47,22 @@ namespace Rivulet.Tests
                 Assert.That(body.Problem, Is.Null);
                 Assert.That(body.Solver, Is.Not.Null);
 
-                Recorder allocations = Recorder.Get("GC.Alloc");
-                allocations.FilterToCurrentThread();
-                allocations.enabled = true;
-                int frames = 0, allocatingFrames = 0;
+                // The package's own per-frame work (what FluidBody.Update runs), counted by a GC.Alloc recorder
+                // enabled around that call only, on this thread: the Editor loop and the Test Runner cannot add to it.
+                // An allocating control proves the recorder counts here (it reads 0 in non-development players).
                 for (int i = 0; i < 30; i++)
+                    yield return null;   // first-use growth (dictionaries, iteration counts settling)
+                if (AllocationSamples(() => System.GC.KeepAlive(new byte[4096])) == 0)
                 {
-                    yield return null;
-                    frames++;
-                    if (allocations.sampleBlockCount > 0)
-                        allocatingFrames++;
+                    Assert.Ignore("The GC.Alloc recorder counts nothing in this player (non-development builds); run this test in the Editor or a development build.");
+                    yield break;
                 }
-                allocations.enabled = false;
-                Assert.That(allocatingFrames, Is.Zero, $"frames with GC.Alloc samples out of {frames}");
+                int samples = AllocationSamples(() =>
+                {
+                    StepReport report = body.Solver.Advance(1f / 60f);
+                    body.Health.AddFrame(body.Solver, report, 1f / 60f);
+                });
+                Assert.That(samples, Is.Zero, "GC.Alloc samples in FluidSolver.Advance and the health update of one frame");
 
                 var particles = new FluidParticle[body.Solver.ParticleCount];
                 body.Solver.ReadParticles(particles);
@@ -79,6 +83,24 @@ namespace Rivulet.Tests
             {
                 Object.Destroy(instance);
             }
+        }
+
+        /// <summary>GC.Alloc samples <paramref name="work"/> makes on this thread (the recorder enabled around it only).</summary>
+        static int AllocationSamples(System.Action work)
+        {
+            Recorder recorder = Recorder.Get("GC.Alloc");
+            recorder.enabled = false;
+            recorder.FilterToCurrentThread();
+            recorder.enabled = true;
+            try
+            {
+                work();
+            }
+            finally
+            {
+                recorder.enabled = false;
+            }
+            return recorder.sampleBlockCount;
         }
     }
 }

@@ -15,7 +15,21 @@ public sealed class UnityGpuTestSetup
     {
 #if UNITY_EDITOR
         FluidShaderLibrary library = UnityEditor.AssetDatabase.LoadAssetAtPath<FluidShaderLibrary>(FluidShaderLibrary.PackageAssetPath);
-        if (library != null && SystemInfo.supportsComputeShaders)
+        // A missing or broken shader library is the package's fault and fails every GPU test; only a device that
+        // truly lacks compute (batch mode with -nographics, an old GPU) skips them, naming the reason.
+        if (library == null)
+            TestGpu.CreateDevice = () =>
+            {
+                Assert.Fail($"The package's shader library is missing at {FluidShaderLibrary.PackageAssetPath}; re-import the package.");
+                return null;
+            };
+        else if (!SystemInfo.supportsComputeShaders)
+            TestGpu.CreateDevice = () =>
+            {
+                Assert.Ignore($"{SystemInfo.graphicsDeviceName} ({SystemInfo.graphicsDeviceType}) has no compute shaders (batch mode with -nographics has none); the GPU tests need them.");
+                return null;
+            };
+        else
         {
             TestGpu.CreateDevice = () => new UnityGpuDevice(library);
             TestGpu.DisposalReport = device => device is UnityGpuDevice unity ? (unity.IsDisposed, unity.LeakedBuffers) : ((bool, System.Collections.Generic.IReadOnlyList<string>)?)null;
