@@ -80,6 +80,8 @@ namespace Rivulet.Core.Analysis
                 sxx += (x[i] - mx) * (x[i] - mx);
                 sxy += (x[i] - mx) * (y[i] - my);
             }
+            if (!(sxx > 0))
+                throw new ArgumentException("A line fit needs at least two different x values.");
             double slope = sxy / sxx;
             return (my - slope * mx, slope);
         }
