@@ -24,17 +24,36 @@ namespace Rivulet.Tests
             FluidScene scene = HydrostaticTank.Create(0.2f, layers: 8, columnsX: 8, columnsZ: 8, parameters: new FluidParameters { Solver = kind });
             using var solver = new FluidSolver(Gpu, scene);
             var centre = new Vector3(scene.Container.Center.X, 0.1f, scene.Container.Center.Z);
-            solver.ApplyImpulse(centre, 0.08f, 2f);
+            const float radius = 0.08f, speed = 2f;
+            solver.ApplyImpulse(centre, radius, speed);
             solver.Substep(solver.TimeStepLimit * 0.01f);
             var particles = new FluidParticle[solver.ParticleCount];
             solver.ReadParticles(particles);
+            // What the impulse gives (Sources.compute): a radial velocity speed (1 - d / R) within R of the centre.
+            Vector3 Given(FluidParticle p)
+            {
+                Vector3 offset = p.Position - centre;
+                float d = offset.Length();
+                return d < radius && d > 1e-6f * radius ? offset / d * (speed * (1f - d / radius)) : Vector3.Zero;
+            }
             var near = particles.Where(p => (p.Position - centre).Length() is > 0.01f and < 0.06f).ToArray();
             var far = particles.Where(p => (p.Position - centre).Length() > 0.1f).ToArray();
             Assert.That(near, Is.Not.Empty);
             Assert.That(near.All(p => Vector3.Dot(p.Velocity, p.Position - centre) > 0), Is.True, "outward");
-            Assert.That(near.Average(p => p.Velocity.Length()), Is.GreaterThan(0.3), "about 2 m/s scaled by the falloff");
+            double given = particles.Sum(p => Given(p).LengthSquared()), kept = particles.Sum(p => p.Velocity.LengthSquared());
+            TestContext.WriteLine($"{kind}: kinetic energy after the substep {kept / given:P1} of what the impulse gave; worst departure from the profile {near.Max(p => (p.Velocity - Given(p)).Length()):F3} m/s");
             if (kind == PressureSolver.Wcsph)
+            {
+                // A hundredth of the step later the weakly compressible fluid still moves as it was pushed.
+                Assert.That(near.Max(p => (p.Velocity - Given(p)).Length()), Is.LessThan(0.02 * speed), "the impulse's profile speed (1 - d / R)");
                 Assert.That(far.Max(p => p.Velocity.Length()), Is.LessThan(0.05), "untouched beyond the radius");
+            }
+            else
+            {
+                // The pressure solves project the push onto a divergence-free field, which only removes energy.
+                Assert.That(kept, Is.LessThanOrEqualTo(given * 1.01), "kinetic energy, at most what the impulse gave");
+                Assert.That(kept, Is.GreaterThan(0.0));
+            }
         }
 
         [TestCase(PressureSolver.Wcsph)]
