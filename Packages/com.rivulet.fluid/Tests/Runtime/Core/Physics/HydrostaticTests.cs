@@ -20,9 +20,9 @@ namespace Rivulet.Tests.Physics
     /// Then, for WCSPH, the bulk density is within 1% of rho0 and the Tait pressure falls with height at rho0 g
     /// within 5%; for DFSPH (density tolerance 0.01%, Settling.RestingDensityTolerance) the bulk density is
     /// within 0.1% and the pressure its density solve found (p = kappa rho) falls at rho0 g within 2%. No particle
-    /// may leave the tank. The slope is the mean of a line fit to every frame of the last half second: a weakly
-    /// compressible tank carries small acoustic oscillations, so one frame's fit is one sample of a spread of a few
-    /// percent, while their mean is steady.
+    /// may leave the tank. The bulk density error and the slope (of a line fit to each frame) are means over every
+    /// frame of the last half second: a weakly compressible tank carries small acoustic oscillations, so one frame is
+    /// one sample of a spread of a few percent, while the mean is steady.
     /// (Walled tanks are exercised by the dam-break and moving-box tests.)
     /// </summary>
     [Category("Physics")]
@@ -48,6 +48,7 @@ namespace Rivulet.Tests.Physics
             uint escapes = 0;
             var speeds = new List<double>();
             var slopes = new List<double>();
+            var densityErrors = new List<double>();
             float h = parameters.SupportRadius;
             float stiffness = kind == PressureSolver.Wcsph ? TaitEquation.Stiffness(parameters.RestDensity, solver.SpeedOfSound) : 0f;
             var scalars = new Vector4[solver.ParticleCount];
@@ -80,13 +81,14 @@ namespace Rivulet.Tests.Physics
                     s.ReadParticles(particles);
                     speeds.Add(FlowMeasures.RmsSpeed(particles, s.ParticleCount));
                     FluidParticle[] layer = Bulk();
+                    densityErrors.Add(layer.Average(p => Math.Abs(p.Density / parameters.RestDensity - 1)));
                     slopes.Add(FlowMeasures.FitLine(layer.Select(p => (double)p.Position.Y).ToArray(), BulkPressures()).Slope);
                 }
             });
             solver.ReadParticles(particles);
 
             var bulk = Bulk();
-            double densityError = bulk.Average(p => Math.Abs(p.Density / parameters.RestDensity - 1));
+            double densityError = densityErrors.Average();
             double slope = slopes.Average();
             double expectedSlope = -parameters.RestDensity * parameters.Gravity.Length();
             double vrms = speeds.Average();
@@ -94,7 +96,7 @@ namespace Rivulet.Tests.Physics
 
             TestContext.WriteLine($"bulk: {bulk.Length} particles");
             TestContext.WriteLine($"{solver.ParticleCount} particles, {solver.SubstepCount} substeps of {solver.TimeStepLimit * 1e3:F3} ms, {clock.Elapsed.TotalSeconds:F0} s");
-            TestContext.WriteLine($"{kind}: bulk density error {densityError:P3} (limit {densityTolerance:P1}), pressure slope {slope:F1} Pa/m vs {expectedSlope:F1} ({slope / expectedSlope - 1:P2}; mean of {slopes.Count} frames, one frame's fit {slopes.Max() / expectedSlope - 1:P2}..{slopes.Min() / expectedSlope - 1:P2}), v_rms {vrms:E2} m/s (limit {limit:E2}), escapes {escapes}");
+            TestContext.WriteLine($"{kind}: bulk density error {densityError:P3} (mean of the window's frames, {densityErrors.Min():P3}..{densityErrors.Max():P3}; limit {densityTolerance:P1}), pressure slope {slope:F1} Pa/m vs {expectedSlope:F1} ({slope / expectedSlope - 1:P2}; mean of {slopes.Count} frames, one frame's fit {slopes.Max() / expectedSlope - 1:P2}..{slopes.Min() / expectedSlope - 1:P2}), v_rms {vrms:E2} m/s (limit {limit:E2}), escapes {escapes}");
             Assert.That(slopes.Count, Is.GreaterThan(10), "frames in the averaging window");
             Assert.That(densityError, Is.LessThanOrEqualTo(densityTolerance), "bulk density error");
             Assert.That(slope / expectedSlope, Is.EqualTo(1.0).Within(slopeTolerance), "pressure-depth slope / rho0 g");
