@@ -42,18 +42,28 @@ namespace Rivulet.Tests.Physics
             int handle = solver.AddObstacle(ObstacleDescription.Box(half), ObstaclePose.At(box.Center));
             var forces = new ObstacleForce[solver.ObstacleForces.Count];
             var samples = new List<double>();
+            Vector3 lateralSum = Vector3.Zero, torqueSum = Vector3.Zero;
             Settling.Run(solver, 1.0, 2.0, s =>
             {
                 if (s.SimulatedTime > 1.5)
                 {
                     s.ReadObstacleForces(forces);
                     samples.Add(forces[handle].Force.Y);
+                    lateralSum += new Vector3(forces[handle].Force.X, 0f, forces[handle].Force.Z);
+                    torqueSum += forces[handle].Torque;
                 }
             });
             double expected = solver.Parameters.RestDensity * solver.Parameters.Gravity.Length() * box.Volume;
             double measured = samples.Average();
-            TestContext.WriteLine($"{kind}: buoyancy {measured:F3} N vs rho0 g V = {expected:F3} N ({measured / expected - 1:+0.0%;-0.0%}), spread {samples.Min():F2}..{samples.Max():F2} N over {samples.Count} frames; lateral {forces[handle].Force.X:F3}, {forces[handle].Force.Z:F3} N; spacing {spacing} m");
+            // The box is centred in a lake that is periodic sideways, and symmetric about its vertical axis: the mean
+            // sideways force and the mean torque about its centre vanish but for the lattice's noise.
+            Vector3 lateral = lateralSum / samples.Count, torque = torqueSum / samples.Count;
+            double torqueScale = expected * half.X;
+            TestContext.WriteLine($"{kind}: buoyancy {measured:F3} N vs rho0 g V = {expected:F3} N ({measured / expected - 1:+0.0%;-0.0%}), spread {samples.Min():F2}..{samples.Max():F2} N over {samples.Count} frames; "
+                + $"mean lateral ({lateral.X:F4}, {lateral.Z:F4}) N = {lateral.Length() / expected:P2} of rho0 g V; mean torque {torque} N m = {torque.Length() / torqueScale:P2} of rho0 g V x half-width; spacing {spacing} m");
             Assert.That(measured / expected, Is.EqualTo(1.0).Within(0.05), "vertical force / rho0 g V");
+            Assert.That(lateral.Length() / expected, Is.LessThan(0.02), "mean sideways force / rho0 g V");
+            Assert.That(torque.Length() / torqueScale, Is.LessThan(0.02), "mean torque / (rho0 g V x half-width)");
             TestGpu.AssertHealthy(gpu);
         }
 
