@@ -20,8 +20,10 @@ namespace Rivulet.Cli
             "                          simulate a scene; write frames (the package's surface passes, or CPU points), series.csv,\n" +
             "                          summary.json, snapshots\n" +
             "  bench [--counts N1,N2,...] [--scene S1,S2] [--solver dfsph,wcsph] [--seconds S] [--device D] [--out DIR]\n" +
-            "                          ms per simulated second and per substep, per-kernel GPU timings, iterations and memory\n" +
-            "                          for each scene, particle count and solver\n" +
+            "        [--compare OLD.json]\n" +
+            "                          ms per simulated second and per substep, per-kernel and per-stage GPU timings,\n" +
+            "                          iterations, dispatches and memory by part for each scene, particle count and solver;\n" +
+            "                          with --compare, every figure's ratio to a saved bench.json\n" +
             "  soak [--substeps N] [--particles N] [--frame K] [--report-every K] [--device D] [--out DIR] [--validation]\n" +
             "                          step a settled hydrostatic tank for a long run (10^5 substeps) and report memory\n" +
             "                          (resident, C heap, driver allocations), energy, density error, resets and escapes\n" +

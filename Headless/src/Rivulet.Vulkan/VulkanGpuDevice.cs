@@ -86,6 +86,9 @@ namespace Rivulet.Vulkan
 
         public int LiveBufferCount => liveBuffers.Count(b => b != DebugCountersBuffer);
 
+        /// <summary>Name and size of every live buffer the caller made (for memory breakdowns).</summary>
+        public IEnumerable<(string Name, long Bytes)> LiveBufferSizes => liveBuffers.Where(b => b != DebugCountersBuffer).Select(b => (b.Name, b.SizeInBytes));
+
         /// <summary>Buffers created since the device opened, for the "nothing allocated while simulating" checks.</summary>
         public long BuffersCreated { get; private set; }
 

@@ -18,8 +18,10 @@ namespace Rivulet.Cli.Run
     /// `rivulet bench`: for each scene, particle count and solver, a stretch of flow simulated in 60 FPS frames with
     /// the accurate policy (no frame cut short), timed on the GPU (timestamp queries per kernel) and on the wall
     /// clock: milliseconds per simulated second (what a game pays for real time) beside milliseconds per substep,
-    /// substeps per simulated second, solver iterations and dispatches per substep, GPU memory per particle, and
-    /// for each scene and count the ratio of WCSPH's cost per simulated second to DFSPH's.
+    /// substeps per simulated second, solver iterations and dispatches per substep (also outside the solvers'
+    /// iterations), GPU time per stage, GPU memory per particle (also per part, <see cref="BenchStages"/>), for each
+    /// scene and count the ratio of WCSPH's cost per simulated second to DFSPH's, and with --compare every figure's
+    /// ratio to a saved bench.json.
     /// </summary>
     public static class BenchCommand
     {
@@ -37,7 +39,9 @@ namespace Rivulet.Cli.Run
             PressureSolver[] solvers = options.Text("--solver", "dfsph,wcsph").Split(',', StringSplitOptions.RemoveEmptyEntries)
                 .Select(s => RunCommand.ParseSolver(s, "dfsph, wcsph or both (dfsph,wcsph)")).ToArray();
             string outputFolder = Path.GetFullPath(options.Text("--out", Path.Combine("out", "bench")));
+            string compare = options.Text("--compare", null);
             options.ThrowIfUnused();
+            BenchComparison baseline = compare == null ? null : BenchComparison.Load(compare);   // a bad file fails before anything runs
             try
             {
                 Directory.CreateDirectory(outputFolder);
@@ -74,6 +78,7 @@ namespace Rivulet.Cli.Run
             var json = new Dictionary<string, object> { ["device"] = deviceName, ["simulated_s_timed"] = seconds, ["frame_s"] = FrameTime, ["peak_resident_bytes"] = peak, ["runs"] = rows };
             File.WriteAllText(Path.Combine(outputFolder, "bench.json"), JsonSerializer.Serialize(json, new JsonSerializerOptions { WriteIndented = true }));
             output.WriteLine($"bench.json in {outputFolder}");
+            baseline?.Print(rows, output);
             return 0;
         }
 
@@ -136,6 +141,11 @@ namespace Rivulet.Cli.Run
             output.WriteLine($"{sceneName,-10} {kind.ToString().ToLowerInvariant(),-6} {solver.ParticleCount,9} {wall / simulated,10:F0} {gpuMs / simulated,12:F0} {substeps / simulated,14:F0} {wall / substeps,10:F2} {gpuMs / substeps,8:F2} {meter.IterationsPerSubstep,5:F1} {dispatches,10:F0} {(double)endBytes / solver.ParticleCount,14:F0}");
             foreach (var k in gpu.Timings.Kernels.OrderByDescending(k => k.Value.TotalNanoseconds).Take(5))
                 output.WriteLine($"{"",18}   {k.Key,-36} {k.Value.TotalMilliseconds / substeps,8:F3} ms/substep  x{(double)k.Value.Count / substeps:F1}");
+            var stages = BenchStages.StageMilliseconds(gpu.Timings.Kernels.Select(k => new KeyValuePair<string, double>(k.Key, k.Value.TotalMilliseconds / substeps)));
+            double outside = BenchStages.DispatchesOutsideIterations(gpu.Timings.Kernels.Select(k => new KeyValuePair<string, double>(k.Key, (double)k.Value.Count / substeps)));
+            var memory = BenchStages.BytesPerParticle(gpu.LiveBufferSizes, solver.ParticleCount);
+            output.WriteLine($"{"",18}   GPU ms/substep by stage: {string.Join(", ", stages.Select(st => $"{st.Key} {st.Value:F3}"))}");
+            output.WriteLine($"{"",18}   dispatches/substep outside solver iterations {outside:F0}; bytes/particle: {string.Join(", ", memory.Select(m => $"{m.Key} {m.Value:F0}"))}");
             return new Dictionary<string, object>
             {
                 ["device"] = gpu.Capabilities.DeviceName,
@@ -154,6 +164,9 @@ namespace Rivulet.Cli.Run
                 ["gpu_bytes_start"] = startBytes,
                 ["gpu_bytes_end"] = endBytes,
                 ["gpu_bytes_per_particle"] = (double)endBytes / solver.ParticleCount,
+                ["dispatches_outside_iterations_per_substep"] = outside,
+                ["stages_ms_per_substep_gpu"] = stages,
+                ["bytes_per_particle"] = memory,
                 ["game_speed"] = RunCommand.GameSpeedJson(meter),
                 ["kernels"] = gpu.Timings.Kernels.OrderByDescending(k => k.Value.TotalNanoseconds).ToDictionary(k => k.Key,
                     k => (object)new Dictionary<string, double> { ["ms_per_substep"] = k.Value.TotalMilliseconds / substeps, ["calls_per_substep"] = (double)k.Value.Count / substeps }),

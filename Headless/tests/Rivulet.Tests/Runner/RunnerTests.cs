@@ -155,7 +155,26 @@ namespace Rivulet.Tests.Runner
                 var kernels = run.GetProperty("kernels").EnumerateObject().ToArray();
                 Assert.That(kernels.Select(k => k.Name), Has.Some.Contains("Density"));
                 Assert.That(kernels.All(k => k.Value.GetProperty("ms_per_substep").GetDouble() >= 0));
+                // The breakdowns add up to the totals they split.
+                double stages = run.GetProperty("stages_ms_per_substep_gpu").EnumerateObject().Sum(p => p.Value.GetDouble());
+                Assert.That(stages, Is.EqualTo(run.GetProperty("ms_per_substep_gpu").GetDouble()).Within(1e-6).Percent, "stage times sum to the GPU time");
+                double parts = run.GetProperty("bytes_per_particle").EnumerateObject().Sum(p => p.Value.GetDouble());
+                Assert.That(parts, Is.EqualTo(run.GetProperty("gpu_bytes_per_particle").GetDouble()).Within(1e-6).Percent, "memory parts sum to the buffers");
+                double outside = run.GetProperty("dispatches_outside_iterations_per_substep").GetDouble(), all = run.GetProperty("dispatches_per_substep").GetDouble();
+                if (run.GetProperty("solver").GetString() == "wcsph")
+                    Assert.That(outside, Is.EqualTo(all).Within(1e-9), "WCSPH has no solver iterations");
+                else
+                    Assert.That(outside, Is.LessThan(all).And.GreaterThan(5), "DFSPH's iterations are counted apart");
             }
+
+            // Against its own output every deterministic figure compares as 1.00x.
+            string again = Path.Combine(scratch, "again");
+            var (compareCode, compared, compareErrors) = Rivulet("bench", "--counts", "600", "--scene", "explosion", "--solver", "wcsph", "--seconds", "0.005", "--out", again, "--compare", Path.Combine(scratch, "bench.json"));
+            Assert.That(compareCode, Is.EqualTo(0), compareErrors);
+            Assert.That(compared, Does.Contain("compared with").And.Contain("gpu_bytes_per_particle 1.00x").And.Contain("dispatches_per_substep 1.00x"));
+            var (badCode, _, badErrors) = Rivulet("bench", "--compare", Path.Combine(scratch, "missing.json"));
+            Assert.That(badCode, Is.Not.EqualTo(0));
+            Assert.That(badErrors, Does.Contain("--compare: cannot read"));
         }
 
         [Test]
