@@ -19,7 +19,7 @@ namespace Rivulet.Tests.Physics
         const float Width = 1e-3f, Force = 1e-4f, Viscosity = 1e-6f;
 
         [TestCase(PressureSolver.Wcsph)]
-        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH: the flow develops within 3.2% (centre) until t = 1.0 L^2/nu, then an instability sets in at about 1.1 L^2/nu: the density solve's kappa jumps from 1e-8 to 0.1 m^2/s^2 within a few frames, cross-flow grows from 6e-8 to 3e-4 m/s and the flow reverses, ending 42.6% low at 1.5 L^2/nu. The onset does not move with a 0.64x step, a different x period (8 layers for 7), a warm start of 0.5 for 1, or the iteration cap recorded at its maximum; ShearWaveTests shows the same defect in a wall-free periodic box. Open in issue 'Water at game speed'")]
+        [TestCase(PressureSolver.Dfsph)]
         public void VelocityProfileMatchesTheAnalyticSolution(PressureSolver kind)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();

@@ -15,7 +15,9 @@ namespace Rivulet.Tests.Physics
     /// for a quadratic profile, Poiseuille's): a sinusoidal shear wave u_x = U sin(k y) in a box periodic on every
     /// axis decays as exp(-nu k^2 t) (the Navier-Stokes solution: the wave is divergence-free and its advection term
     /// vanishes). After one decay time 1 / (nu k^2), the wave's amplitude is compared with U / e, and its decay rate
-    /// fitted over the run with nu k^2: within 10% (20 particles per wavelength, k h = 0.63).
+    /// fitted over the run with nu k^2: within 10% (20 particles per wavelength, k h = 0.63). Measured: WCSPH +2.4%,
+    /// DFSPH +2.7% (before its density solve let compressions within its tolerance stand, DFSPH decayed 40% too fast
+    /// and the wave reversed at a shorter step: this test found that).
     /// </summary>
     [Category("Physics")]
     public sealed class ShearWaveTests
@@ -24,7 +26,7 @@ namespace Rivulet.Tests.Physics
         const float Amplitude = 0.01f, Viscosity = 1e-3f;
 
         [TestCase(PressureSolver.Wcsph)]
-        [TestCase(PressureSolver.Dfsph, Ignore = "DFSPH's shear response is wrong (found by this test on 2026-12-17): at its default step (8.3 ms here, the viscous limit) the wave decays 40% too fast with a cross-flow of 24% of U; at 2.8 ms (WCSPH's step) it reverses (-0.80 U after one decay time), and from a jittered lattice it decays 91% too fast. WCSPH: +2.4%. The same defect stalls DFSPH's Poiseuille flow; open in issue 'Water at game speed'")]
+        [TestCase(PressureSolver.Dfsph)]
         public void AShearWaveDecaysAtTheViscousRate(PressureSolver kind)
         {
             using IGpuDevice gpu = TestGpu.CreateForPhysics();
