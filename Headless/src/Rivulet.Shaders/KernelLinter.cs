@@ -85,6 +85,11 @@ namespace Rivulet.Shaders
                 Add(LintSeverity.Error, "struct-layout", where, line, mismatch);
             }
 
+            foreach (string source in compiler.SourceClosure(file))
+                foreach (var (word, line) in ReservedWords.Find(HlslText.Load(source)))
+                    Add(LintSeverity.Error, "reserved-identifier", source, line,
+                        $"'{word}' names a variable here; FXC or DXC reserve it (glslang accepts it), so Unity's compilers reject the kernel. Rename it.");
+
             foreach (SourceLocation sample in module.TextureSamples.Distinct())
             {
                 if (!File.Exists(sample.File) || !ImplicitLodCall.IsMatch(LineText(sample)))

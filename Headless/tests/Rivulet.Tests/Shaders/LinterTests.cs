@@ -48,6 +48,16 @@ namespace Rivulet.Tests.Shaders
             Assert.That(layout, Has.Some.Contains("'_Unpadded'"));
         }
 
+        [Test]
+        public void ReservedNamesAreReportedWhereDeclared()
+        {
+            var findings = KernelLinter.Lint(Compiler.Compile(new KernelVariant(Library.Program("ReservedNames"), "UsesReservedNames")), Compiler);
+            var reserved = findings.Where(f => f.Rule == "reserved-identifier").ToArray();
+            Assert.That(reserved.Select(f => (f.Line, f.Severity)), Is.EquivalentTo(new[] { (16, LintSeverity.Error), (17, LintSeverity.Error) }), string.Join("\n", findings));
+            Assert.That(reserved.Select(f => f.Message), Has.Some.Contains("'half'").And.Some.Contains("'sample'"));
+            Assert.That(reserved.All(f => Path.GetFileName(f.File) == "ReservedNames.compute"), Is.True);
+        }
+
         [TestCase("BarrierInUniformLoop")]
         [TestCase("PaddedStructBuffer")]
         public void CleanKernelsHaveNoErrors(string kernel) =>
