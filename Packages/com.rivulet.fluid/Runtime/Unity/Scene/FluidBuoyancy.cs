@@ -15,7 +15,7 @@ namespace Rivulet.Scene
     /// arrives as AddForceAtPosition at the obstacle's centre plus AddTorque about it.
     /// </summary>
     [DisallowMultipleComponent]
-    [RequireComponent(typeof(FluidColliders))]
+    [RequireComponent(typeof(FluidBody), typeof(FluidColliders))]
     [AddComponentMenu("Rivulet/Fluid Buoyancy")]
     public sealed class FluidBuoyancy : MonoBehaviour
     {
@@ -34,6 +34,13 @@ namespace Rivulet.Scene
         {
             body = GetComponent<FluidBody>();
             colliders = GetComponent<FluidColliders>();
+            if (body == null || colliders == null)
+            {
+                // RequireComponent normally guarantees both; if one could not be added, say so once and stay off.
+                Debug.LogError($"Rivulet: '{name}' has Fluid Buoyancy without {(body == null ? "a Fluid Body" : "Fluid Colliders")} on the same GameObject; add it, or remove Fluid Buoyancy.", this);
+                enabled = false;
+                return;
+            }
             onReadback = OnReadback;
             colliders.ObstaclesChanged += OnObstaclesChanged;
             if (!SystemInfo.supportsAsyncGPUReadback)
@@ -55,7 +62,7 @@ namespace Rivulet.Scene
 
         void LateUpdate()
         {
-            var solver = body.Solver;
+            var solver = body != null ? body.Solver : null;
             if (pending || solver == null || colliders.Obstacles.Count == 0)
                 return;
             if (!(solver.ObstacleForces is UnityGpuBuffer forces) || forces.Buffer == null)
