@@ -8,7 +8,7 @@
 struct DebugLineVertex
 {
     float3 position;
-    float colour;   // RGBA8 packed as the bits of a float (asuint)
+    uint colour;    // RGBA8 (R in the low byte). A uint, not float bits: opaque colours (alpha 255) are NaN patterns as floats, which drivers may rewrite
 };
 
 StructuredBuffer<DebugLineVertex> _FluidDebugLines;
@@ -22,7 +22,7 @@ struct DebugLineVaryings
 DebugLineVaryings DebugLineVertexProgram(uint vertexId : SV_VertexID)
 {
     DebugLineVertex v = _FluidDebugLines[vertexId];
-    uint packed = asuint(v.colour);
+    uint packed = v.colour;
     DebugLineVaryings output;
     output.positionCS = mul(_FluidViewToClip, mul(_FluidWorldToView, float4(v.position, 1.0)));
     output.colour = float4(packed & 255u, (packed >> 8) & 255u, (packed >> 16) & 255u, packed >> 24) / 255.0;
