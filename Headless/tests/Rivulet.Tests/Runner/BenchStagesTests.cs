@@ -46,10 +46,7 @@ namespace Rivulet.Tests.Runner
         public void EveryBufferOfASolverHasAMemoryPart(PressureSolver kind)
         {
             using var gpu = new VulkanGpuDevice(new VulkanOptions { Validation = false });
-            FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 6, tankLength: 3f, new FluidParameters { Solver = kind });
-            scene.MaxObstacles = 2;
-            scene.MaxObstacleSamples = 1024;
-            using var solver = new FluidSolver(gpu, scene);
+            using var solver = new FluidSolver(gpu, TestScenes.SmallDamBreak(kind, obstacles: 2));
             solver.AddObstacle(TestMeshes.CubeObstacle(0.02f), ObstaclePose.At(new Vector3(0.2f, 0.03f, solver.Container.Center.Z)));
             solver.Advance(1f / 60f);
             var unplaced = gpu.LiveBufferSizes.Where(b => BenchStages.PartOf(b.Name) == BenchStages.OtherBuffers)

@@ -18,9 +18,6 @@ namespace Rivulet.Tests
     /// </summary>
     public sealed class SolverInputTests : GpuTest
     {
-        static FluidScene Small(PressureSolver kind = PressureSolver.Dfsph) =>
-            DamBreak.Create(0.1f, particlesAcross: 6, tankLength: 3f, new FluidParameters { Solver = kind });
-
         static GpuCapabilities Like(GpuCapabilities real, bool compute = true, bool indirect = true, long maxBufferBytes = -1) =>
             new GpuCapabilities(real.DeviceName + " (restricted)", compute, real.MaxThreadsPerGroup, real.MaxGroupsPerDimension,
                 real.MaxComputeBuffersPerKernel, real.MaxVertexStageBuffers, maxBufferBytes > 0 ? maxBufferBytes : real.MaxBufferBytes, indirect, real.SupportsAsyncReadback);
@@ -28,9 +25,9 @@ namespace Rivulet.Tests
         [Test]
         public void MissingArgumentsAreNamed()
         {
-            Assert.That(Assert.Throws<ArgumentNullException>(() => new FluidSolver(null, Small())).ParamName, Is.EqualTo("gpu"));
+            Assert.That(Assert.Throws<ArgumentNullException>(() => new FluidSolver(null, TestScenes.SmallDamBreak())).ParamName, Is.EqualTo("gpu"));
             Assert.That(Assert.Throws<ArgumentNullException>(() => new FluidSolver(Gpu, null)).ParamName, Is.EqualTo("scene"));
-            FluidScene noParameters = Small();
+            FluidScene noParameters = TestScenes.SmallDamBreak();
             noParameters.Parameters = null;
             Assert.That(Assert.Throws<FluidConfigurationException>(() => new FluidSolver(Gpu, noParameters)).Message, Does.Contain("Parameters are missing"));
         }
@@ -38,7 +35,7 @@ namespace Rivulet.Tests
         [Test]
         public void NonFiniteStartingVelocitiesAreRefused()
         {
-            FluidScene scene = Small();
+            FluidScene scene = TestScenes.SmallDamBreak();
             var velocities = scene.FluidPositions.Select(_ => Vector3.Zero).ToList();
             velocities[2] = new Vector3(0f, float.NaN, 0f);
             scene.FluidVelocities = velocities;
@@ -52,7 +49,7 @@ namespace Rivulet.Tests
         {
             foreach (PressureSolver kind in new[] { PressureSolver.Wcsph, PressureSolver.Dfsph })
             {
-                FluidScene scene = Small(kind);
+                FluidScene scene = TestScenes.SmallDamBreak(kind);
                 scene.Parameters.Gravity = Vector3.Zero;
                 scene.Parameters.SpeedOfSound = 0f;
                 if (kind == PressureSolver.Wcsph)
@@ -67,11 +64,11 @@ namespace Rivulet.Tests
         public void ADeviceThatCannotRunTheKernelsIsRefusedBeforeAnyBufferIsMade()
         {
             var noCompute = new CountingGpuDevice(Gpu, Like(Gpu.Capabilities, compute: false));
-            Assert.That(Assert.Throws<GpuException>(() => new FluidSolver(noCompute, Small())).Message, Does.Contain("has no compute shaders"));
+            Assert.That(Assert.Throws<GpuException>(() => new FluidSolver(noCompute, TestScenes.SmallDamBreak())).Message, Does.Contain("has no compute shaders"));
             var noIndirect = new CountingGpuDevice(Gpu, Like(Gpu.Capabilities, indirect: false));
-            Assert.That(Assert.Throws<GpuException>(() => new FluidSolver(noIndirect, Small(PressureSolver.Dfsph))).Message, Does.Contain("use the WCSPH solver"));
+            Assert.That(Assert.Throws<GpuException>(() => new FluidSolver(noIndirect, TestScenes.SmallDamBreak(PressureSolver.Dfsph))).Message, Does.Contain("use the WCSPH solver"));
             Assert.That(noCompute.BuffersCreated + noIndirect.BuffersCreated, Is.Zero, "buffers made before the refusal");
-            using (var wcsph = new FluidSolver(noIndirect, Small(PressureSolver.Wcsph)))
+            using (var wcsph = new FluidSolver(noIndirect, TestScenes.SmallDamBreak(PressureSolver.Wcsph)))
                 wcsph.Advance(1f / 60f);   // WCSPH needs no indirect dispatch
         }
 
@@ -79,7 +76,7 @@ namespace Rivulet.Tests
         public void ABufferLargerThanTheDeviceAllowsIsRefusedWithTheLimit()
         {
             var small = new CountingGpuDevice(Gpu, Like(Gpu.Capabilities, maxBufferBytes: 4096));
-            var refusal = Assert.Throws<FluidConfigurationException>(() => new FluidSolver(small, Small()));
+            var refusal = Assert.Throws<FluidConfigurationException>(() => new FluidSolver(small, TestScenes.SmallDamBreak()));
             Assert.That(refusal.Message, Does.Contain("4096-byte buffer limit").And.Contain("fewer or larger particles"));
             Assert.That(small.BuffersCreated, Is.Zero, "buffers made before the refusal");
         }
@@ -87,8 +84,8 @@ namespace Rivulet.Tests
         [Test]
         public void RefusedParameterChangesLeaveTheSimulationAsItWas()
         {
-            using var touched = new FluidSolver(Gpu, Small());
-            using var twin = new FluidSolver(Gpu, Small());
+            using var touched = new FluidSolver(Gpu, TestScenes.SmallDamBreak());
+            using var twin = new FluidSolver(Gpu, TestScenes.SmallDamBreak());
             FluidParameters Changed(Action<FluidParameters> change)
             {
                 FluidParameters p = touched.Parameters;
@@ -112,8 +109,8 @@ namespace Rivulet.Tests
         [Test]
         public void RefusedStepsImpulsesAndWavesLeaveTheSimulationAsItWas()
         {
-            using var touched = new FluidSolver(Gpu, Small());
-            using var twin = new FluidSolver(Gpu, Small());
+            using var touched = new FluidSolver(Gpu, TestScenes.SmallDamBreak());
+            using var twin = new FluidSolver(Gpu, TestScenes.SmallDamBreak());
             foreach (float bad in new[] { float.NaN, -1f, float.PositiveInfinity })
             {
                 Assert.That(() => touched.Advance(bad), Throws.TypeOf<ArgumentOutOfRangeException>(), $"Advance({bad})");
@@ -136,9 +133,7 @@ namespace Rivulet.Tests
         [Test]
         public void ShortOrMissingReadArraysAreRefused()
         {
-            FluidScene scene = Small();
-            scene.MaxObstacles = 2;
-            scene.MaxObstacleSamples = 1024;
+            FluidScene scene = TestScenes.SmallDamBreak(obstacles: 2);
             using var solver = new FluidSolver(Gpu, scene);
             Assert.That(() => solver.ReadParticles(null), Throws.ArgumentException.With.Message.Contains($"hold {solver.ParticleCount} particles"));
             Assert.That(() => solver.ReadParticles(new FluidParticle[solver.ParticleCount - 1]), Throws.ArgumentException.With.Message.Contains($"hold {solver.ParticleCount} particles"));
@@ -149,9 +144,7 @@ namespace Rivulet.Tests
         [Test]
         public void EveryMemberRefusesUseAfterDispose()
         {
-            FluidScene scene = Small();
-            scene.MaxObstacles = 2;
-            scene.MaxObstacleSamples = 1024;
+            FluidScene scene = TestScenes.SmallDamBreak(obstacles: 2);
             var solver = new FluidSolver(Gpu, scene);
             int handle = solver.AddObstacle(ObstacleDescription.Sphere(0.02f), ObstaclePose.At(new Vector3(0.2f, 0.03f, solver.Container.Center.Z)));
             FluidParameters parameters = solver.Parameters;

@@ -15,14 +15,6 @@ namespace Rivulet.Tests
     /// </summary>
     public sealed class SolverLifecycleTests : GpuTest
     {
-        static FluidScene SmallDamBreak(PressureSolver kind)
-        {
-            FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 6, tankLength: 3f, new FluidParameters { Solver = kind });
-            scene.MaxObstacles = 2;
-            scene.MaxObstacleSamples = 1024;
-            return scene;
-        }
-
         static void UseBriefly(FluidSolver solver)
         {
             solver.AddObstacle(ObstacleDescription.Sphere(0.02f), ObstaclePose.At(new Vector3(0.2f, 0.03f, solver.Container.Center.Z)));
@@ -37,13 +29,13 @@ namespace Rivulet.Tests
             Assume.That(TestGpu.LiveObjects, Is.Not.Null, "this environment cannot count the device's live objects");
             var counting = new CountingGpuDevice(Gpu);
             // The first build compiles and caches the programs (pipelines the device keeps for its lifetime).
-            using (var first = new FluidSolver(counting, SmallDamBreak(kind)))
+            using (var first = new FluidSolver(counting, TestScenes.SmallDamBreak(kind, obstacles: 2)))
                 UseBriefly(first);
             int baseline = TestGpu.LiveObjects(Gpu);
             int buffersPerSolver = counting.BuffersCreated;
             for (int i = 0; i < 200; i++)
             {
-                var solver = new FluidSolver(counting, SmallDamBreak(kind));
+                var solver = new FluidSolver(counting, TestScenes.SmallDamBreak(kind, obstacles: 2));
                 if (i % 20 == 0)
                     UseBriefly(solver);
                 solver.Dispose();
@@ -59,13 +51,13 @@ namespace Rivulet.Tests
         public void AConstructorThatFailsPartWayReleasesWhatItHadMade(PressureSolver kind)
         {
             var probe = new CountingGpuDevice(Gpu);
-            new FluidSolver(probe, SmallDamBreak(kind)).Dispose();
+            new FluidSolver(probe, TestScenes.SmallDamBreak(kind, obstacles: 2)).Dispose();
             int total = probe.BuffersCreated;
             Assert.That(total, Is.GreaterThan(10), "a solver makes many buffers");
             for (int failAt = 1; failAt <= total; failAt++)
             {
                 var failing = new CountingGpuDevice(Gpu) { FailAtBuffer = failAt };
-                var error = Assert.Throws<GpuException>(() => new FluidSolver(failing, SmallDamBreak(kind)), $"failure at buffer {failAt}");
+                var error = Assert.Throws<GpuException>(() => new FluidSolver(failing, TestScenes.SmallDamBreak(kind, obstacles: 2)), $"failure at buffer {failAt}");
                 StringAssert.Contains("injected failure", error.Message);
                 Assert.That(failing.LiveBuffers, Is.Zero, $"buffers left alive when buffer {failAt} of {total} failed ({error.Message})");
             }
