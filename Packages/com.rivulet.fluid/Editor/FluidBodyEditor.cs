@@ -31,7 +31,7 @@ namespace Rivulet.EditorTools
                 EditorGUILayout.HelpBox(body.Problem, MessageType.Error);
             if (body.Solver != null)
             {
-                EditorGUILayout.LabelField("Particles", body.ParticleCount.ToString("N0"));
+                EditorGUILayout.LabelField("Particles", $"{body.ParticleCount:N0} alive of {body.Capacity:N0} slots");
                 EditorGUILayout.LabelField("Particle radius", $"{body.ParticleRadius * 1000f:F1} mm");
                 EditorGUILayout.LabelField("GPU memory", $"{body.GpuMemoryBytes / (1024f * 1024f):F1} MB");
                 EditorGUILayout.LabelField("Last frame", $"{body.LastStep.Substeps} substeps of {body.LastStep.TimeStep * 1000f:F2} ms");

@@ -41,7 +41,7 @@ namespace Rivulet.Tests.Runner
             Assert.That(BenchStages.DispatchesOutsideIterations(calls), Is.EqualTo(1 + 1 + 2 + 2 + 2));
         }
 
-        static readonly string[] ByDesignOther = { "Rivulet.ForceFields", "Rivulet.Detectors", "Rivulet.DetectorSums" };
+        static readonly string[] ByDesignOther = { "Rivulet.ForceFields", "Rivulet.Detectors", "Rivulet.DetectorSums", "Rivulet.Sinks", "Rivulet.Population" };
 
         /// <summary>Every buffer a solver makes, obstacles and mesh fields included, is placed in a memory part: a new buffer the grouping does not know shows up here.</summary>
         [TestCase(PressureSolver.Dfsph)]

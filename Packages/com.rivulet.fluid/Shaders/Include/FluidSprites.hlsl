@@ -18,6 +18,11 @@ float3 FluidParticlePosition(uint index)
     uint width = (uint)_FluidPositionTexWidth;
     return _FluidPositionTex.Load(int3(index % width, index / width, 0)).xyz;
 }
+bool FluidParticleAlive(uint index)
+{
+    uint width = (uint)_FluidPositionTexWidth;
+    return _FluidPositionTex.Load(int3(index % width, index / width, 0)).w > 0.5;   // PositionTexture.compute
+}
 #elif defined(FLUID_BOUNDARY_PARTICLES)
 // The debug view of wall and obstacle particles (BoundaryParticle, 48 bytes each).
 StructuredBuffer<BoundaryParticle> _FluidBoundaryParticles;
@@ -25,11 +30,19 @@ float3 FluidParticlePosition(uint index)
 {
     return _FluidBoundaryParticles[index].position;
 }
+bool FluidParticleAlive(uint index)
+{
+    return true;
+}
 #else
 StructuredBuffer<FluidParticle> _FluidParticles;   // a stable copy, not the buffer the solver is writing
 float3 FluidParticlePosition(uint index)
 {
     return _FluidParticles[index].position;
+}
+bool FluidParticleAlive(uint index)
+{
+    return !RvIsDead(_FluidParticles[index]);   // a free slot of the capacity (removed, or not yet emitted)
 }
 #endif
 
@@ -78,7 +91,7 @@ FluidSpriteVaryings FluidSpriteVertex(uint vertexId : SV_VertexID)
     output.viewPosition = centre + (corner.x * side + corner.y * up) * halfSize;
     output.positionCS = mul(_FluidViewToClip, float4(output.viewPosition, 1.0));
     bool eyeInside = !orthographic && distanceSq <= r * r;
-    if (particle >= (uint)_FluidParticleCount || eyeInside)
+    if (particle >= (uint)_FluidParticleCount || eyeInside || !FluidParticleAlive(particle))
         output.positionCS = float4(0.0, 0.0, 0.0, -1.0);   // outside every clip plane: culled
     return output;
 }

@@ -60,6 +60,14 @@ struct ObstacleForce
 #define RV_FLAG_RESET (1u << 31)     // the particle's state became non-finite and was restored this step
 #define RV_FLAG_ESCAPED (1u << 30)   // the particle left the simulation box and was put back this step
 #define RV_ID_MASK 0x3FFFFFFFu
+#define RV_DEAD_ID RV_ID_MASK        // a free slot: removed by a sink, or not yet emitted (GpuStructs.cs FluidParticle.DeadId)
+
+// Dead particles hash past the last cell (GridHash.compute), so after each sort they fill the end of the buffer,
+// no cell range holds them and no neighbour list names them; every per-particle kernel skips them.
+bool RvIsDead(FluidParticle p)
+{
+    return (p.id & RV_ID_MASK) == RV_DEAD_ID;
+}
 
 #define RV_SHAPE_BOX 0u
 #define RV_SHAPE_SPHERE 1u

@@ -19,7 +19,11 @@
 #define RV_STAT_DENSITY_AT_CAP 13
 #define RV_STAT_COMPRESSION_MAX 14      // largest rho / rho0 - 1 * 1e6
 #define RV_STAT_PARTICLE_STEPS 15       // particle-steps the compression sum covers
-#define RV_STAT_COUNT 16
+#define RV_STAT_LIVE 16                // the population at the last substep counted (copies of Population.hlsl's slots,
+#define RV_STAT_EMITTED 17             // written, not accumulated: the totals run since the solver started)
+#define RV_STAT_REMOVED 18
+#define RV_STAT_REFUSED 19
+#define RV_STAT_COUNT 20
 
 #define RV_COMPRESSION_SCALE 10000.0
 

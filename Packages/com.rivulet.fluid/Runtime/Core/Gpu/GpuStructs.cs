@@ -22,6 +22,15 @@ namespace Rivulet.Core.Gpu
         public float Density;
 
         public const int Stride = 32;
+
+        /// <summary>The id of a free slot (removed by a sink, or not yet emitted): RV_DEAD_ID in Particles.hlsl.</summary>
+        public const uint DeadId = 0x3FFFFFFFu;
+
+        /// <summary>Id bits (30 and 31 are the GPU's per-step flags).</summary>
+        public const uint IdMask = 0x3FFFFFFFu;
+
+        /// <summary>Whether this slot holds a live particle.</summary>
+        public bool IsAlive => (Id & IdMask) != DeadId;
     }
 
     /// <summary>

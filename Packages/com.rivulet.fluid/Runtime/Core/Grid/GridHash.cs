@@ -10,7 +10,8 @@ namespace Rivulet.Core.Grid
     /// cell's range in the cell table, per particle set (fluid, static boundary, dynamic boundary). An empty cell
     /// is marked by a start of 0xFFFFFFFF. Both sorts order by (cell, index), so they give the same order: the
     /// counting sort's ranges come from its bucket starts (one pass over the cells), the bitonic sort's from the
-    /// sorted pairs after the table is cleared.
+    /// sorted pairs after the table is cleared. Dead fluid particles hash past the last cell, so they end up last and
+    /// in no range; the fluid's range pass writes how many are alive into <see cref="Population"/>.
     /// </summary>
     public sealed class GridHash : IDisposable
     {
@@ -24,7 +25,7 @@ namespace Rivulet.Core.Grid
         readonly CountingSort counting;
         readonly int hashParticles, hashBoundary, reorderParticles, reorderBoundary, clearCells, findRanges, rangesFromStarts;
         readonly int particlesId, sortedParticlesId, boundarySourceId, boundaryId, pairsId, sortedPairsId, cellTableId;
-        readonly int particleCountId, hashCountId, boundaryCapacityId, targetOffsetId, clearSetsId, rangeSetId, bucketStartsId;
+        readonly int particleCountId, hashCountId, boundaryCapacityId, targetOffsetId, clearSetsId, rangeSetId, bucketStartsId, populationId;
         readonly IGpuBuffer fluidPairs;
         readonly IGpuBuffer boundaryPairs;
         bool disposed;
@@ -59,10 +60,13 @@ namespace Rivulet.Core.Grid
             clearSetsId = gpu.PropertyToId("_ClearSets");
             rangeSetId = gpu.PropertyToId("_RangeSet");
             bucketStartsId = gpu.PropertyToId("_BucketStarts");
+            populationId = gpu.PropertyToId("_Population");
 
             try
             {
                 CellTable = gpu.CreateBuffer("Rivulet.CellTable", GpuBufferType.Structured, layout.CellCount * SetCount, 8);
+                Population = gpu.CreateBuffer("Rivulet.Population", GpuBufferType.Structured, PopulationSlots, sizeof(uint));
+                Population.SetData(new uint[PopulationSlots], 0, 0, PopulationSlots);
                 int fluidLength = Math.Max(1, maxFluid), boundaryLength = Math.Max(1, maxBoundarySet);
                 if (method == SortMethod.Bitonic)
                 {
@@ -93,6 +97,15 @@ namespace Rivulet.Core.Grid
 
         /// <summary>uint2 (start, end) per cell and set, at cell * 3 + set.</summary>
         public IGpuBuffer CellTable { get; }
+
+        /// <summary>Slots of <see cref="Population"/> (Population.hlsl RV_POP_*).</summary>
+        public const int PopulationSlots = 4, LiveSlot = 0, EmittedSlot = 1, RemovedSlot = 2, RefusedSlot = 3;
+
+        /// <summary>
+        /// The fluid's population counters (Population.hlsl): [0] the live particles at the last fluid sort, then the
+        /// particles emitted, removed and refused for want of a free slot since the solver started.
+        /// </summary>
+        public IGpuBuffer Population { get; }
 
         /// <summary>The sorted (cell, index) pairs of the last fluid hash.</summary>
         public IGpuBuffer FluidPairs => fluidPairs;
@@ -176,12 +189,14 @@ namespace Rivulet.Core.Grid
                 // Every cell's range straight from the bucket starts, empty ones included: no clear needed.
                 program.SetBuffer(rangesFromStarts, bucketStartsId, counting.BucketStarts);
                 program.SetBuffer(rangesFromStarts, cellTableId, CellTable);
+                program.SetBuffer(rangesFromStarts, populationId, Population);
                 program.Dispatch(rangesFromStarts, DispatchSize.GroupsFor(Layout.CellCount, DispatchSize.ThreadsPerGroup), 1, 1);
                 return;
             }
             Clear(1 << set);
             program.SetBuffer(findRanges, sortedPairsId, pairs);
             program.SetBuffer(findRanges, cellTableId, CellTable);
+            program.SetBuffer(findRanges, populationId, Population);
             program.Dispatch(findRanges, DispatchSize.GroupsFor(count, DispatchSize.ThreadsPerGroup), 1, 1);
         }
 
@@ -191,6 +206,7 @@ namespace Rivulet.Core.Grid
                 return;
             disposed = true;
             CellTable?.Dispose();
+            Population?.Dispose();
             fluidPairs?.Dispose();
             boundaryPairs?.Dispose();
             counting?.Dispose();

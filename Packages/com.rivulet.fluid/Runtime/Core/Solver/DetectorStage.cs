@@ -1,5 +1,6 @@
 using System;
 using System.Numerics;
+using Rivulet.Core.Geometry;
 using Rivulet.Core.Detection;
 using Rivulet.Core.Gpu;
 
@@ -19,8 +20,8 @@ namespace Rivulet.Core.Solver
         readonly SolverContext context;
         readonly IComputeProgram program;
         readonly int clearKernel, countKernel, detectorsId, sumsId, countId;
-        readonly Slots<DetectorVolume> detectors;
-        readonly DetectorRecord[] records;
+        readonly Slots<Region> detectors;
+        readonly VolumeRecord[] records;
         readonly int[] packedSlots, requestedSlots, requestedGenerations;
         readonly DetectorReading[] readings;
         readonly uint[] arrived;
@@ -32,15 +33,15 @@ namespace Rivulet.Core.Solver
         public DetectorStage(SolverContext context, int capacity)
         {
             this.context = context;
-            detectors = new Slots<DetectorVolume>(capacity, "detector", "FluidScene.MaxDetectors");
+            detectors = new Slots<Region>(capacity, "detector", "FluidScene.MaxDetectors");
             int n = Math.Max(1, capacity);
-            records = new DetectorRecord[n];
+            records = new VolumeRecord[n];
             packedSlots = new int[n];
             requestedSlots = new int[n];
             requestedGenerations = new int[n];
             readings = new DetectorReading[n];
             arrived = new uint[4 * n];
-            volumes = context.Own(context.Gpu.CreateBuffer("Rivulet.Detectors", GpuBufferType.Structured, n, DetectorRecord.Stride));
+            volumes = context.Own(context.Gpu.CreateBuffer("Rivulet.Detectors", GpuBufferType.Structured, n, VolumeRecord.Stride));
             sums = context.Own(context.Gpu.CreateBuffer("Rivulet.DetectorSums", GpuBufferType.Structured, 4 * n, sizeof(uint)));
             readback = context.Own(context.Gpu.CreateReadback(sums));
             program = context.Gpu.LoadComputeProgram("Detectors");
@@ -55,7 +56,7 @@ namespace Rivulet.Core.Solver
 
         public int Count => detectors.Count;
 
-        public int Add(in DetectorVolume volume)
+        public int Add(in Region volume)
         {
             Check(volume);
             int handle = detectors.Add(volume);
@@ -63,7 +64,7 @@ namespace Rivulet.Core.Solver
             return handle;
         }
 
-        public void Set(int handle, in DetectorVolume volume)
+        public void Set(int handle, in Region volume)
         {
             detectors.Check(handle);
             Check(volume);
@@ -127,19 +128,11 @@ namespace Rivulet.Core.Solver
 
         void Upload()
         {
-            packed = 0;
-            for (int slot = 0; slot < detectors.Capacity; slot++)
-            {
-                if (!detectors.IsUsed(slot))
-                    continue;
-                records[packed] = DetectorRecord.From(detectors[slot]);
-                packedSlots[packed++] = slot;
-            }
+            packed = detectors.Pack(records, packedSlots);
             volumes.SetData(records, 0, 0, packed);
-            detectors.Changed = false;
         }
 
-        static void Check(in DetectorVolume volume)
+        static void Check(in Region volume)
         {
             if (!volume.IsUsable)
                 throw new ArgumentException($"A detector needs a box (positive half sizes, a finite non-zero rotation) or a sphere (a positive radius) at a finite centre; got {volume}.", nameof(volume));

@@ -19,6 +19,19 @@ namespace Rivulet.Core.Solver
         /// <summary>Initial velocities (optional; zero when null).</summary>
         public IReadOnlyList<Vector3> FluidVelocities { get; set; }
 
+        /// <summary>
+        /// Particle slots: the most particles that may be alive at once (emitters add, sinks remove). 0 means the
+        /// initial fill (no room to emit). Fixed for the solver's life; every slot costs its memory, and kernels run
+        /// over all of them (a dead slot returns at once).
+        /// </summary>
+        public int Capacity { get; set; }
+
+        /// <summary>Emitters that may be active at once (<see cref="FluidSolver.AddEmitter"/>).</summary>
+        public int MaxEmitters { get; set; } = 8;
+
+        /// <summary>Sinks that may be active at once (<see cref="FluidSolver.AddSink"/>), at most <see cref="ForceFieldLimit"/>.</summary>
+        public int MaxSinks { get; set; } = 8;
+
         /// <summary>The fluid's initial height, for the automatic speed of sound c = 10 sqrt(2 |g| H); measured from the positions when 0.</summary>
         public float FluidHeight { get; set; }
 
@@ -37,7 +50,10 @@ namespace Rivulet.Core.Solver
         /// <summary>Detectors that may be active at once (<see cref="FluidSolver.AddDetector"/>), at most <see cref="ForceFieldLimit"/>.</summary>
         public int MaxDetectors { get; set; } = 8;
 
-        /// <summary>The most force fields (and detectors) a scene may hold: each is evaluated for every particle every substep (every frame).</summary>
+        /// <summary>The slots the solver makes: <see cref="Capacity"/>, or the initial fill when that is 0.</summary>
+        public int SlotCount => Capacity > 0 ? Capacity : FluidPositions?.Count ?? 0;
+
+        /// <summary>The most force fields (and detectors, sinks, emitters) a scene may hold: each is evaluated for every particle every substep (every frame).</summary>
         public const int ForceFieldLimit = 64;
 
         /// <summary>Neighbour list capacity; 0 applies the seed's rule (<see cref="Neighbours.NeighbourSearch.CapacityFor"/>).</summary>

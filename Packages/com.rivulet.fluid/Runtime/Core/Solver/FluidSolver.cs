@@ -21,7 +21,7 @@ namespace Rivulet.Core.Solver
     /// statistics that reach the CPU asynchronously, and are capped per frame. All GPU buffers are made here;
     /// stepping allocates nothing and reads nothing back.
     /// </summary>
-    public sealed class FluidSolver : IDisposable
+    public sealed partial class FluidSolver : IDisposable
     {
         readonly IGpuDevice gpu;
         readonly SolverContext context;
@@ -29,6 +29,8 @@ namespace Rivulet.Core.Solver
         readonly SourceStage sources;
         readonly ForceFieldStage forceFields;
         readonly DetectorStage detectors;
+        readonly SinkStage sinks;
+        readonly EmitterStage emitters;
         readonly BoundaryDensityStage boundaryDensities;
         readonly StatisticsStage statistics;
         readonly IPressureScheme scheme;
@@ -59,8 +61,11 @@ namespace Rivulet.Core.Solver
                 throw new FluidConfigurationException(problems);
 
             parameters = scene.Parameters.Clone();
-            int particleCount = scene.FluidPositions.Count;
-            fluidHeight = scene.FluidHeight > 0 ? scene.FluidHeight : SceneChecks.MeasureHeight(scene.FluidPositions, parameters.Spacing);
+            RestSpacing = parameters.RestSpacing;
+            int particleCount = scene.SlotCount;
+            fluidHeight = scene.FluidHeight > 0 ? scene.FluidHeight
+                : scene.FluidPositions.Count == 0 ? scene.Container.Size.Y   // a scene that emitters fill: size c for a full container
+                : SceneChecks.MeasureHeight(scene.FluidPositions, parameters.Spacing);
             if (parameters.Solver == PressureSolver.Wcsph)
                 ResolveSpeedOfSound(parameters, fluidHeight);   // throws the actionable error before any buffer is made
             int capacity = scene.NeighbourCapacity > 0 ? scene.NeighbourCapacity : NeighbourSearch.CapacityFor(parameters.SupportRadius, parameters.Spacing, scene.MaxObstacles > 0 && scene.MaxObstacleSamples > 0);
@@ -92,6 +97,8 @@ namespace Rivulet.Core.Solver
                 sources = new SourceStage(context);
                 forceFields = new ForceFieldStage(context, scene.MaxForceFields);
                 detectors = new DetectorStage(context, scene.MaxDetectors);
+                sinks = new SinkStage(context, scene.MaxSinks);
+                emitters = new EmitterStage(context, scene.MaxEmitters, RestSpacing);
                 statistics = context.Own(new StatisticsStage(context));
                 if (parameters.Solver == PressureSolver.Wcsph)
                 {
@@ -102,7 +109,7 @@ namespace Rivulet.Core.Solver
                 {
                     scheme = dfsph = new DivergenceFreeScheme(context, obstacles, parameters, fluidHeight);
                 }
-                frames = new FrameStepper(statistics, sources, forceFields, scheme, scene.Warning);
+                frames = new FrameStepper(statistics, sources, forceFields, emitters, scheme, scene.Warning);
                 stepOnce = StepOnce;
                 beginFrame = obstacles.BeginFrame;
                 substepMarker = gpu.CreateMarker("Substep");
@@ -121,7 +128,11 @@ namespace Rivulet.Core.Solver
             }
         }
 
+        /// <summary>Particle slots: the capacity (<see cref="FluidScene.Capacity"/>, or the initial fill). Buffers and <see cref="ReadParticles"/> hold this many; <see cref="FluidParticle.IsAlive"/> tells the live ones.</summary>
         public int ParticleCount => context.ParticleCount;
+
+        /// <summary>Particles alive as of the last statistics that arrived (a frame or more old; the initial fill until then).</summary>
+        public int LiveCount => statistics.Latest.Steps > 0 ? (int)statistics.Latest.LiveCount : context.InitialCount;
 
         public int StaticBoundaryCount => context.StaticBoundaryCount;
 
@@ -164,6 +175,9 @@ namespace Rivulet.Core.Solver
 
         /// <summary>A copy of the parameters in use (allocates: for setup and tools, not for every frame).</summary>
         public FluidParameters Parameters => parameters.Clone();
+
+        /// <summary>The spacing of a fluid at rest, where scenes and emitters place particles (fixed for the solver's life).</summary>
+        public float RestSpacing { get; }
 
         /// <summary>The particle radius r (fixed for the solver's life), without copying the parameters: renderers read it every frame.</summary>
         public float ParticleRadius => parameters.ParticleRadius;
@@ -250,6 +264,8 @@ namespace Rivulet.Core.Solver
             gpu.BeginMarker(substepMarker);
             sources.Apply();
             forceFields.Apply(dt);
+            sinks.Apply();
+            emitters.Apply(dt);
 
             gpu.BeginMarker(obstaclesMarker);
             int dynamicCount = obstacles.Place();
@@ -258,6 +274,7 @@ namespace Rivulet.Core.Solver
             gpu.BeginMarker(hashMarker);
             context.Grid.SortFluid(context.Current, context.Next, ParticleCount);
             context.Swap();
+            emitters.RangesReady = true;
             int boundaryCount = StaticBoundaryCount + dynamicCount;
             context.Neighbours.Build(context.Current, ParticleCount, context.Boundary, boundaryCount, context.Grid.CellTable);
             gpu.EndMarker(hashMarker);
@@ -274,30 +291,6 @@ namespace Rivulet.Core.Solver
 
         /// <summary>The wave push: particles inside <paramref name="region"/> are given <paramref name="velocity"/> at the next substep.</summary>
         public void ApplyWave(Bounds region, Vector3 velocity) => Live().sources.Wave(region, velocity);
-
-        /// <summary>Adds a force field, acting from the next substep; returns its handle. Throws when it is invalid or every slot is used.</summary>
-        public int AddForceField(in ForceField field) => Live().forceFields.Add(field);
-
-        /// <summary>Replaces a field (moved, retuned); allocates nothing, so components may call it every frame.</summary>
-        public void SetForceField(int handle, in ForceField field) => Live().forceFields.Set(handle, field);
-
-        public void RemoveForceField(int handle) => Live().forceFields.Remove(handle);
-
-        /// <summary>Adds a detector: each frame <see cref="Advance"/> counts the fluid inside it, read by <see cref="ReadDetector"/> a frame or more later.</summary>
-        public int AddDetector(in DetectorVolume volume) => Live().detectors.Add(volume);
-
-        /// <summary>Detectors in use, and how many may be (<see cref="FluidScene.MaxDetectors"/>).</summary>
-        public (int Active, int Capacity) Detectors => (detectors.Count, detectors.Capacity);
-
-        public void SetDetector(int handle, in DetectorVolume volume) => Live().detectors.Set(handle, volume);
-
-        public void RemoveDetector(int handle) => Live().detectors.Remove(handle);
-
-        /// <summary>The latest count that arrived for a detector (never waits; <see cref="DetectorReading.Valid"/> is false until the first).</summary>
-        public DetectorReading ReadDetector(int handle) => Live().detectors.Read(handle);
-
-        /// <summary>Force fields in use, and how many may be (<see cref="FluidScene.MaxForceFields"/>).</summary>
-        public (int Active, int Capacity) ForceFields => (forceFields.Count, forceFields.Capacity);
 
         public int AddObstacle(ObstacleDescription description, ObstaclePose pose) => Live().obstacles.Set.Add(description, pose);
 
@@ -341,7 +334,7 @@ namespace Rivulet.Core.Solver
         /// <summary>Loads what <see cref="SaveState"/> wrote for a fluid of this scene; throws <see cref="State.FluidStateException"/>, having changed nothing, when it cannot.</summary>
         public void LoadState(byte[] state) => (SimulatedTime, SubstepCount) = SolverState.Load(Live().StateParts(), state);
 
-        SolverState.Parts StateParts() => new SolverState.Parts { Context = context, Parameters = parameters, Kind = scheme.Kind, Statistics = statistics, Frames = frames, Sources = sources, Dfsph = dfsph };
+        SolverState.Parts StateParts() => new SolverState.Parts { Context = context, Parameters = parameters, Kind = scheme.Kind, Statistics = statistics, Frames = frames, Sources = sources, Emitters = emitters, Dfsph = dfsph };
 
         /// <summary>Reads and resets the GPU counters (a stall).</summary>
         public SolverStatistics ReadStatistics() => Live().statistics.ReadAndReset();
@@ -349,6 +342,7 @@ namespace Rivulet.Core.Solver
         void ApplyParameters()
         {
             obstacles.ApplyParameters();
+            emitters.ApplyParameters(parameters.RestDensity);
             scheme.ApplyParameters(parameters);
         }
 

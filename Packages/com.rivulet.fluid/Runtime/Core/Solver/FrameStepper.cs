@@ -14,14 +14,16 @@ namespace Rivulet.Core.Solver
         readonly StatisticsStage statistics;
         readonly SourceStage sources;
         readonly ForceFieldStage forceFields;
+        readonly EmitterStage emitters;
         readonly IPressureScheme scheme;
         readonly DivergenceFreeScheme dfsph;
         readonly Action<string> warning;
-        bool warnedTimeStep, warnedCap, warnedPolicy;
+        bool warnedTimeStep, warnedCap, warnedPolicy, warnedFull;
         float measuredSpeed;
 
-        public FrameStepper(StatisticsStage statistics, SourceStage sources, ForceFieldStage forceFields, IPressureScheme scheme, Action<string> warning)
+        public FrameStepper(StatisticsStage statistics, SourceStage sources, ForceFieldStage forceFields, EmitterStage emitters, IPressureScheme scheme, Action<string> warning)
         {
+            this.emitters = emitters;
             this.statistics = statistics;
             this.sources = sources;
             this.forceFields = forceFields;
@@ -43,7 +45,7 @@ namespace Rivulet.Core.Solver
         public float PlanTimeStep(FluidParameters parameters, float frameTime)
         {
             float body = (parameters.Gravity + parameters.ExternalAcceleration).Length() + forceFields.MaxAcceleration;
-            PlannedSpeed = MathF.Max(measuredSpeed + body * frameTime, sources.PendingSpeed);
+            PlannedSpeed = MathF.Max(MathF.Max(measuredSpeed + body * frameTime, sources.PendingSpeed), emitters.MaxJetSpeed);
             float limit = scheme.StableTimeStep(parameters, PlannedSpeed);
             if (parameters.TimeStep <= 0f)
                 return limit;
@@ -75,6 +77,11 @@ namespace Rivulet.Core.Solver
             if (float.IsFinite(arrived.MaxSpeed))
                 measuredSpeed = arrived.MaxSpeed;
             dfsph?.Adapt(arrived, parameters);
+            if (arrived.EmissionRefused > 0 && !warnedFull)
+            {
+                warnedFull = true;
+                warning?.Invoke($"FluidSolver: all {arrived.LiveCount} particle slots are alive, so emitters skip what they would emit ({arrived.EmissionRefused} particles so far). Raise FluidScene.Capacity (Fluid Body: Capacity) or let sinks remove fluid.");
+            }
         }
 
         /// <param name="beginFrame">Told the frame's substep count before the first (the obstacle forces average over them).</param>

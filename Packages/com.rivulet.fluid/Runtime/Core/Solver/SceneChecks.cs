@@ -11,11 +11,19 @@ namespace Rivulet.Core.Solver
         /// <summary>Adds one actionable sentence per problem of <paramref name="scene"/> to <paramref name="problems"/>.</summary>
         public static void Validate(FluidScene scene, List<string> problems)
         {
-            if (scene.FluidPositions == null || scene.FluidPositions.Count == 0)
+            if (scene.FluidPositions == null || (scene.FluidPositions.Count == 0 && scene.Capacity <= 0))
             {
-                problems.Add("The fluid has no particles: the fluid volume is empty or thinner than one particle spacing (2 x ParticleRadius). Enlarge it or lower ParticleRadius.");
+                problems.Add("The fluid has no particles: the fluid volume is empty or thinner than one particle spacing (2 x ParticleRadius). Enlarge it or lower ParticleRadius, or give the scene a Capacity for emitters to fill.");
                 return;
             }
+            if (scene.Capacity < 0)
+                problems.Add($"Capacity is {scene.Capacity}; use 0 (the initial fill) or the most particles that may be alive at once.");
+            else if (scene.Capacity > 0 && scene.Capacity < scene.FluidPositions.Count)
+                problems.Add($"Capacity ({scene.Capacity}) is below the initial fill ({scene.FluidPositions.Count} particles); raise it to at least {scene.FluidPositions.Count}, or set 0 to use the initial fill.");
+            if (scene.MaxEmitters < 0 || scene.MaxEmitters > FluidScene.ForceFieldLimit)
+                problems.Add($"MaxEmitters is {scene.MaxEmitters}; use 0 to {FluidScene.ForceFieldLimit}.");
+            if (scene.MaxSinks < 0 || scene.MaxSinks > FluidScene.ForceFieldLimit)
+                problems.Add($"MaxSinks is {scene.MaxSinks}; use 0 to {FluidScene.ForceFieldLimit} (every active sink is evaluated for every particle each substep).");
             if (scene.FluidVelocities != null && scene.FluidVelocities.Count != scene.FluidPositions.Count)
                 problems.Add($"FluidVelocities has {scene.FluidVelocities.Count} entries for {scene.FluidPositions.Count} particles.");
             if (scene.MaxObstacles < 0 || scene.MaxObstacleSamples < 0 || scene.MaxMeshFieldValues < 0)

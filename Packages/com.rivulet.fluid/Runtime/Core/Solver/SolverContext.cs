@@ -25,7 +25,8 @@ namespace Rivulet.Core.Solver
         {
             Gpu = gpu;
             Layout = layout;
-            ParticleCount = scene.FluidPositions.Count;
+            ParticleCount = scene.SlotCount;
+            InitialCount = scene.FluidPositions.Count;
             StaticBoundaryCount = staticBoundaryCount;
             MaxObstacleSamples = maxObstacleSamples;
             NeighbourCapacity = neighbourCapacity;
@@ -70,7 +71,11 @@ namespace Rivulet.Core.Solver
 
         public NeighbourSearch Neighbours { get; }
 
+        /// <summary>Particle slots (the capacity): every per-particle buffer and dispatch covers them.</summary>
         public int ParticleCount { get; }
+
+        /// <summary>Particles alive at the start (the scene's fill): slots [0, InitialCount); the rest start dead.</summary>
+        public int InitialCount { get; }
 
         public int StaticBoundaryCount { get; }
 
@@ -112,11 +117,16 @@ namespace Rivulet.Core.Solver
             return resource;
         }
 
-        /// <summary>Writes the initial fluid into both state buffers (identity = index, density = rho0).</summary>
+        /// <summary>
+        /// Writes the initial fluid into both state buffers (identity = index, density = rho0), the free slots after it
+        /// (dead, at the container's centre) and the population: <see cref="InitialCount"/> alive, nothing emitted yet.
+        /// </summary>
         public void UploadFluid(FluidScene scene, float restDensity)
         {
             var particles = new FluidParticle[ParticleCount];
-            for (int i = 0; i < ParticleCount; i++)
+            for (int i = InitialCount; i < ParticleCount; i++)
+                particles[i] = new FluidParticle { Position = Container.Center, Id = FluidParticle.DeadId, Density = restDensity };
+            for (int i = 0; i < InitialCount; i++)
             {
                 particles[i].Position = scene.FluidPositions[i];
                 particles[i].Velocity = scene.FluidVelocities != null ? scene.FluidVelocities[i] : Vector3.Zero;
@@ -125,6 +135,7 @@ namespace Rivulet.Core.Solver
             }
             current.SetData(particles, 0, 0, ParticleCount);
             next.SetData(particles, 0, 0, ParticleCount);
+            Grid.Population.SetData(new uint[] { (uint)InitialCount, 0u, 0u, 0u }, 0, 0, GridHash.PopulationSlots);
         }
 
         /// <summary>Writes the container's wall particles with their Akinci masses and own-boundary densities, sorted by cell.</summary>

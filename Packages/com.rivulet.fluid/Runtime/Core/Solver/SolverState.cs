@@ -17,7 +17,10 @@ namespace Rivulet.Core.Solver
     /// clock      simulated time (f64), substeps (i64)
     /// plan       measured fastest speed (f32), recorded divergence and density iterations (2 i32, 0 for WCSPH)
     /// sources    impulse pending (u8), centre and radius (4 f32), speed (f32); wave pending (u8), min, max, velocity (9 f32)
-    /// particles  count x 32 bytes (FluidParticle, in cell order)
+    /// population live, emitted, removed, refused (4 u32); next emitted id (u32); ranges ready (u8); emitter slots (i32),
+    ///            each one's jet travel since its last layer (f32)
+    /// particles  count x 32 bytes (FluidParticle, in cell order; dead slots included)
+    /// cells      the cell table of the last sort (cells x 3 x 8 bytes): emission reads the fluid through it
     /// scalars    DFSPH only: count x 16 bytes (alpha, the kappa sums, the last kappa: the solves' warm start)
     /// </code>
     /// Not in it: obstacles and force fields (the scene's components add them again each frame) and the parameters
@@ -34,6 +37,7 @@ namespace Rivulet.Core.Solver
             public StatisticsStage Statistics;
             public FrameStepper Frames;
             public SourceStage Sources;
+            public EmitterStage Emitters;
             public DivergenceFreeScheme Dfsph;
         }
 
@@ -44,6 +48,10 @@ namespace Rivulet.Core.Solver
             int n = parts.Context.ParticleCount;
             var particles = new FluidParticle[n];
             parts.Context.Current.GetData(particles, 0, 0, n);
+            var population = new uint[Grid.GridHash.PopulationSlots];
+            parts.Context.Grid.Population.GetData(population, 0, 0, population.Length);
+            var cells = new ulong[parts.Context.Grid.CellTable.Count];
+            parts.Context.Grid.CellTable.GetData(cells, 0, 0, cells.Length);
             Vector4[] scalars = null;
             if (parts.Dfsph != null)
             {
@@ -67,7 +75,15 @@ namespace Rivulet.Core.Solver
                 Write(writer, pending.WaveMin);
                 Write(writer, pending.WaveMax);
                 Write(writer, pending.WaveVelocity);
+                foreach (uint value in population)
+                    writer.Write(value);
+                writer.Write(parts.Emitters.NextId);
+                writer.Write(parts.Emitters.RangesReady);
+                writer.Write(parts.Emitters.Travel.Length);
+                foreach (float travel in parts.Emitters.Travel)
+                    writer.Write(travel);
                 writer.Write(MemoryMarshal.AsBytes(particles.AsSpan()));
+                writer.Write(MemoryMarshal.AsBytes(cells.AsSpan()));
                 if (scalars != null)
                     writer.Write(MemoryMarshal.AsBytes(scalars.AsSpan()));
             }
@@ -91,17 +107,37 @@ namespace Rivulet.Core.Solver
                     Impulse = reader.ReadBoolean(), ImpulseCenter = ReadVector4(reader), ImpulseSpeed = reader.ReadSingle(),
                     Wave = reader.ReadBoolean(), WaveMin = ReadVector3(reader), WaveMax = ReadVector3(reader), WaveVelocity = ReadVector3(reader),
                 };
+                var population = new uint[Grid.GridHash.PopulationSlots];
+                for (int k = 0; k < population.Length; k++)
+                    population[k] = reader.ReadUInt32();
+                uint nextId = reader.ReadUInt32();
+                bool rangesReady = reader.ReadBoolean();
+                int emitterSlots = reader.ReadInt32();
+                if (emitterSlots != parts.Emitters.Travel.Length)
+                    throw new FluidStateException($"This fluid state has {emitterSlots} emitter slots; this solver has {parts.Emitters.Travel.Length} (FluidScene.MaxEmitters). Load it into a fluid built from the same scene.");
+                var travel = new float[emitterSlots];
+                for (int k = 0; k < travel.Length; k++)
+                    travel[k] = reader.ReadSingle();
                 var particles = new FluidParticle[n];
                 ReadExactly(reader, MemoryMarshal.AsBytes(particles.AsSpan()));
+                var cells = new ulong[parts.Context.Grid.CellTable.Count];
+                ReadExactly(reader, MemoryMarshal.AsBytes(cells.AsSpan()));
                 Vector4[] scalars = parts.Dfsph != null ? new Vector4[n] : null;
                 if (scalars != null)
                     ReadExactly(reader, MemoryMarshal.AsBytes(scalars.AsSpan()));
                 if (reader.BaseStream.Position != reader.BaseStream.Length)
                     throw new FluidStateException($"This fluid state has {reader.BaseStream.Length - reader.BaseStream.Position} bytes more than its contents; it was not written by this version. Bake it again.");
+                if (population[Grid.GridHash.LiveSlot] > n)
+                    throw new FluidStateException($"This fluid state counts {population[Grid.GridHash.LiveSlot]} live particles in {n} slots. Bake it again.");
                 if (!(time >= 0) || substeps < 0 || !(speed >= 0f))
                     throw new FluidStateException($"This fluid state's clock is impossible (time {time} s, {substeps} substeps, fastest speed {speed} m/s). Bake it again.");
 
                 parts.Context.Current.SetData(particles, 0, 0, n);
+                parts.Context.Grid.Population.SetData(population, 0, 0, population.Length);
+                parts.Context.Grid.CellTable.SetData(cells, 0, 0, cells.Length);
+                parts.Emitters.NextId = nextId;
+                parts.Emitters.RangesReady = rangesReady;
+                Array.Copy(travel, parts.Emitters.Travel, travel.Length);
                 if (scalars != null)
                 {
                     parts.Dfsph.Scalars.SetData(scalars, 0, 0, n);

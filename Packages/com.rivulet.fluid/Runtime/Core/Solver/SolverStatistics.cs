@@ -8,7 +8,7 @@ namespace Rivulet.Core.Solver
     /// </summary>
     public struct SolverStatistics
     {
-        public const int Slots = 16;
+        public const int Slots = 20;
 
         /// <summary>Fixed-point scale of the compression sum (Statistics.hlsl RV_COMPRESSION_SCALE).</summary>
         public const float CompressionScale = 10000f;
@@ -49,6 +49,12 @@ namespace Rivulet.Core.Solver
         /// <summary>Iterations of the density solves (DFSPH), summed; their maximum; solves that ended unconverged at the recorded cap.</summary>
         public uint DensityIterations, DensityIterationsMax, DensitySolvesAtCap;
 
+        /// <summary>
+        /// The population as of the last substep counted (0 when none was): live particles, and since the solver
+        /// started, the particles emitted, removed by sinks, and emission slots refused because the capacity was full.
+        /// </summary>
+        public uint LiveCount, Emitted, Removed, EmissionRefused;
+
         /// <summary>Iterations of both solves per substep counted (DFSPH; 0 without substeps).</summary>
         public double IterationsPerSubstep => Steps > 0 ? (DivergenceIterations + (double)DensityIterations) / Steps : 0;
 
@@ -74,11 +80,22 @@ namespace Rivulet.Core.Solver
             DensitySolvesAtCap = slots[13],
             CompressionMax = slots[14] / 1e6f,
             ParticleSteps = slots[15],
+            LiveCount = slots[16],
+            Emitted = slots[17],
+            Removed = slots[18],
+            EmissionRefused = slots[19],
         };
 
-        /// <summary>Adds <paramref name="later"/>'s counters to these (sums add, maxima take the larger).</summary>
+        /// <summary>Adds <paramref name="later"/>'s counters to these (sums add, maxima take the larger; the population is the later one's, if it counted a substep).</summary>
         public void Accumulate(in SolverStatistics later)
         {
+            if (later.Steps > 0)
+            {
+                LiveCount = later.LiveCount;
+                Emitted = later.Emitted;
+                Removed = later.Removed;
+                EmissionRefused = later.EmissionRefused;
+            }
             float compression = CompressionMean * ParticleSteps + later.CompressionMean * later.ParticleSteps;
             NeighbourOverflows += later.NeighbourOverflows;
             MaxNeighbours = System.Math.Max(MaxNeighbours, later.MaxNeighbours);

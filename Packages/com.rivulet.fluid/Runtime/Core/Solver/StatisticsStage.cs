@@ -13,7 +13,7 @@ namespace Rivulet.Core.Solver
         readonly SolverContext context;
         readonly SolverIds ids;
         readonly IComputeProgram program;
-        readonly int collectKernel, clearKernel;
+        readonly int collectKernel, clearKernel, populationId;
         readonly IGpuReadback readback;
         readonly uint[] arrived = new uint[SolverStatistics.Slots];
         readonly uint[] blocking = new uint[SolverStatistics.Slots];
@@ -27,6 +27,7 @@ namespace Rivulet.Core.Solver
             program = context.Gpu.LoadComputeProgram("Diagnostics");
             collectKernel = program.FindKernel("CollectStatistics");
             clearKernel = program.FindKernel("ClearStatistics");
+            populationId = context.Gpu.PropertyToId("_Population");
             program.SetInt(ids.ParticleCount, context.ParticleCount);
             program.SetInt(ids.NeighbourCapacity, context.NeighbourCapacity);
             readback = context.Gpu.CreateReadback(context.Statistics);
@@ -45,6 +46,7 @@ namespace Rivulet.Core.Solver
             program.SetBuffer(collectKernel, ids.Particles, context.Current);
             program.SetBuffer(collectKernel, ids.Neighbours, context.Neighbours.Lists);
             program.SetBuffer(collectKernel, ids.Statistics, context.Statistics);
+            program.SetBuffer(collectKernel, populationId, context.Grid.Population);
             program.Dispatch(collectKernel, context.Groups, 1, 1);
         }
 

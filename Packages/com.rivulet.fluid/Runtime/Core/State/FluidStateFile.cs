@@ -17,8 +17,8 @@ namespace Rivulet.Core.State
     /// </summary>
     public static class FluidStateFile
     {
-        /// <summary>The version this code writes and reads. Version 1: 2026-12, the first.</summary>
-        public const uint Version = 1;
+        /// <summary>The version this code writes and reads. Version 1: 2026-12, the first. Version 2: the population, emitters and cell table.</summary>
+        public const uint Version = 2;
 
         public const int HeaderBytes = 24;
 

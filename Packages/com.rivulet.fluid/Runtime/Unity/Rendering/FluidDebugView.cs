@@ -132,8 +132,8 @@ namespace Rivulet.Rendering
             {
                 SetSphereProperties(fluidProperties, radius, light);
                 fluidProperties.SetBuffer(ParticlesId, fluid.RenderParticles);
-                fluidProperties.SetFloat(ParticleCountId, fluid.ParticleCount);
-                Draw(fluidMaterial, fluidProperties, bounds, shadows, MeshTopology.Triangles, fluid.ParticleCount * 6);
+                fluidProperties.SetFloat(ParticleCountId, fluid.Capacity);
+                Draw(fluidMaterial, fluidProperties, bounds, shadows, MeshTopology.Triangles, fluid.Capacity * 6);
             }
             if (showBoundaryParticles && solver.Boundary is Gpu.UnityGpuBuffer boundary && boundary.Buffer != null)
             {

@@ -254,14 +254,14 @@ namespace Rivulet.Rendering
                     startsAtTop && !cameraIsTexture ? 1f : 0f,
                     flipFromEngine);
                 if (positionFeed != null)
-                    positionFeed.Record(cmd, particles, fluid.ParticleCount);
+                    positionFeed.Record(cmd, particles, fluid.Capacity);
                 else
                     cmd.SetGlobalBuffer(ParticlesId, particles);
                 surface.Begin(cmd, material, rimGradient != null ? rimGradient.Texture : null, cameraColor, sceneColor, sceneDepth, width, height, formats);
                 Vector3 light = mainLight != null && mainLight.isActiveAndEnabled ? -mainLight.transform.forward : Vector3.zero;
                 try
                 {
-                    recorder.Record(surface, view, settings, fluid.ParticleCount, fluid.ParticleRadius, light.ToCore());
+                    recorder.Record(surface, view, settings, fluid.Capacity, fluid.ParticleRadius, light.ToCore());
                 }
                 finally
                 {

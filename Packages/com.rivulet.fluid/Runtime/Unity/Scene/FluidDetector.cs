@@ -27,7 +27,7 @@ namespace Rivulet.Scene
         [SerializeField] UnityEvent onEmptied = new UnityEvent();
 
         long lastSubstep = -1;
-        DetectorVolume described;   // this frame's volume, from Usable (the base asks it first)
+        Region described;   // this frame's volume, from Usable (the base asks it first)
 
         /// <summary>Fluid particles inside at the last count (0 until one arrived).</summary>
         public int Count { get; private set; }
@@ -51,10 +51,10 @@ namespace Rivulet.Scene
         public event Action<FluidDetector> CountChanged;
 
         /// <summary>The volume as the solver takes it, from the transform now.</summary>
-        public DetectorVolume Describe()
+        public Region Describe()
         {
             var (center, rotation, extents) = Placement();
-            return new DetectorVolume { Shape = Shape, Center = center, Rotation = rotation, Extents = extents };
+            return new Region { Shape = Shape, Center = center, Rotation = rotation, Extents = extents };
         }
 
         protected override bool Usable(out string problem)
@@ -96,7 +96,7 @@ namespace Rivulet.Scene
         void OnDrawGizmosSelected()
         {
             Gizmos.color = IsFilled ? new Color(0.3f, 1f, 0.4f, 0.8f) : new Color(0.6f, 0.6f, 1f, 0.8f);
-            DetectorVolume volume = Describe();
+            Region volume = Describe();
             if (Shape == VolumeShape.Sphere)
             {
                 Gizmos.DrawWireSphere(transform.position, volume.Extents.X);

@@ -81,6 +81,10 @@ namespace Rivulet.Simulation
         [SerializeField] float maxFrameTime = 1f / 30f;
 
         [Header("Capacity")]
+        [Tooltip("Particle slots: the most particles alive at once, for Fluid Emitters to fill (and Fluid Sinks to empty). 0 = the initial fill. Every slot costs memory and a little time.")]
+        [Min(0)]
+        [SerializeField] int capacity = 0;
+
         [Tooltip("Scene obstacles (colliders) the fluid can see at once.")]
         [Range(1, 256)]
         [SerializeField] int maxObstacles = 16;
@@ -138,7 +142,15 @@ namespace Rivulet.Simulation
         /// <summary>A copy of the particles taken after the last step, for renderers: it is not written while they draw it.</summary>
         public GraphicsBuffer RenderParticles => renderParticles is UnityGpuBuffer b ? b.Buffer : null;
 
-        public int ParticleCount => solver?.ParticleCount ?? 0;
+        /// <summary>Particles alive, as the last asynchronous statistics counted them (a frame or two old).</summary>
+        public int ParticleCount => solver?.LiveCount ?? 0;
+
+        /// <summary>Particle slots of the running fluid (what renderers draw over; free slots are culled), or the Capacity setting (0: the initial fill).</summary>
+        public int Capacity
+        {
+            get => solver?.ParticleCount ?? capacity;
+            set => capacity = Mathf.Max(0, value);   // takes effect when the fluid is built again
+        }
 
         public float ParticleRadius => solver?.ParticleRadius ?? ResolveRadius();
 
@@ -341,6 +353,7 @@ namespace Rivulet.Simulation
                 Container = container,
                 FluidPositions = positions,
                 FluidHeight = fluid.Size.Y,
+                Capacity = capacity > 0 ? Mathf.Max(capacity, positions.Count) : 0,
                 MaxObstacles = maxObstacles,
                 MaxObstacleSamples = maxObstacleSamples,
                 MaxMeshFieldValues = maxMeshFieldValues,

@@ -59,7 +59,7 @@ namespace Rivulet.Simulation
             if (elapsed < 1f)
                 return;
             current.RealTimeFractionMean = fractionSum / current.Frames;
-            current.ParticleCount = solver.ParticleCount;
+            current.ParticleCount = solver.LiveCount;
             LastSecond = current;
             current = default;
             elapsed = fractionSum = 0f;

@@ -2,6 +2,7 @@ using System;
 using System.Linq;
 using System.Numerics;
 using NUnit.Framework;
+using Rivulet.Core.Geometry;
 using Rivulet.Core.Detection;
 using Rivulet.Core.Gpu;
 using Rivulet.Core.Solver;
@@ -23,13 +24,13 @@ namespace Rivulet.Tests
             FluidScene scene = TestScenes.SmallDamBreak(kind);
             using var solver = new FluidSolver(Gpu, scene);
             Vector3 size = scene.Container.Size;
-            var floor = DetectorVolume.Box(scene.Container.Min + new Vector3(0.5f * size.X, 0.1f * size.Y, 0.5f * size.Z),
+            var floor = Region.Box(scene.Container.Min + new Vector3(0.5f * size.X, 0.1f * size.Y, 0.5f * size.Z),
                 new Vector3(0.5f * size.X, 0.1f * size.Y, 0.5f * size.Z), Quaternion.Identity);
-            var turned = DetectorVolume.Box(scene.Container.Center - new Vector3(0.2f * size.X, 0.3f * size.Y, 0f), new Vector3(0.15f * size.X, 0.1f * size.Y, 0.3f * size.Z),
+            var turned = Region.Box(scene.Container.Center - new Vector3(0.2f * size.X, 0.3f * size.Y, 0f), new Vector3(0.15f * size.X, 0.1f * size.Y, 0.3f * size.Z),
                 Quaternion.CreateFromAxisAngle(Vector3.UnitZ, 0.4f));
-            var ball = DetectorVolume.Sphere(scene.Container.Min + new Vector3(0.1f, 0.05f, 0.5f * size.Z), 0.06f);
+            var ball = Region.Sphere(scene.Container.Min + new Vector3(0.1f, 0.05f, 0.5f * size.Z), 0.06f);
             int[] handles = { solver.AddDetector(floor), solver.AddDetector(turned), solver.AddDetector(ball) };
-            DetectorVolume[] volumes = { floor, turned, ball };
+            Region[] volumes = { floor, turned, ball };
             Assert.That(solver.ReadDetector(handles[0]).Valid, Is.False, "nothing measured yet");
 
             var particles = new FluidParticle[solver.ParticleCount];
@@ -59,7 +60,7 @@ namespace Rivulet.Tests
             Assert.That(last.Count, Is.GreaterThan(0).And.LessThan(solver.ParticleCount));
 
             solver.RemoveDetector(handles[2]);
-            int reused = solver.AddDetector(DetectorVolume.Sphere(scene.Container.Center, 1e-3f));
+            int reused = solver.AddDetector(Region.Sphere(scene.Container.Center, 1e-3f));
             Assert.That(reused, Is.EqualTo(handles[2]), "the slot is reused");
             Assert.That(solver.ReadDetector(reused).Valid, Is.False, "a new detector starts without a reading");
             solver.Advance(1f / 60f);
@@ -77,18 +78,19 @@ namespace Rivulet.Tests
             scene.MaxDetectors = 1;
             using var solver = new FluidSolver(Gpu, scene);
             Vector3 c = scene.Container.Center;
-            Assert.That(() => solver.AddDetector(DetectorVolume.Sphere(c, 0f)), Throws.ArgumentException.With.Message.Contains("positive radius"));
-            Assert.That(() => solver.AddDetector(DetectorVolume.Sphere(new Vector3(float.NaN), 1f)), Throws.ArgumentException);
-            Assert.That(() => solver.AddDetector(DetectorVolume.Box(c, Vector3.One, default)), Throws.ArgumentException.With.Message.Contains("rotation"));
-            int a = solver.AddDetector(DetectorVolume.Sphere(c, 0.1f));
-            Assert.That(() => solver.AddDetector(DetectorVolume.Sphere(c, 0.1f)), Throws.InvalidOperationException.With.Message.Contains("All 1 detector slots"));
+            Assert.That(() => solver.AddDetector(Region.Sphere(c, 0f)), Throws.ArgumentException.With.Message.Contains("positive radius"));
+            Assert.That(() => solver.AddDetector(Region.Sphere(new Vector3(float.NaN), 1f)), Throws.ArgumentException);
+            Assert.That(() => solver.AddDetector(Region.Box(c, Vector3.One, default)), Throws.ArgumentException.With.Message.Contains("rotation"));
+            int a = solver.AddDetector(Region.Sphere(c, 0.1f));
+            Assert.That(() => solver.AddDetector(Region.Sphere(c, 0.1f)), Throws.InvalidOperationException.With.Message.Contains("All 1 detector slots"));
             solver.RemoveDetector(a);
             Assert.That(() => solver.ReadDetector(a), Throws.ArgumentException.With.Message.Contains("Detector handle 0 is not in use"));
             scene.MaxDetectors = -1;
             Assert.That(() => new FluidSolver(Gpu, scene), Throws.InstanceOf<FluidConfigurationException>().With.Message.Contains("MaxDetectors is -1"));
         }
 
-        static bool Inside(in DetectorVolume v, Vector3 x)
+        /// <summary>The test's own inside rule (Volumes.hlsl's q &lt; 1), for detectors and sinks.</summary>
+        internal static bool Inside(in Region v, Vector3 x)
         {
             Vector3 offset = x - v.Center;
             if (v.Shape == Rivulet.Core.Geometry.VolumeShape.Sphere)

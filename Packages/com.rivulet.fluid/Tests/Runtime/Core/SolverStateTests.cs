@@ -79,7 +79,7 @@ namespace Rivulet.Tests
                 ("truncated", () => solver.LoadState(state.Take(state.Length - 7).ToArray()), "truncated"),
                 ("header only", () => solver.LoadState(state.Take(10).ToArray()), "not a Rivulet fluid state"),
                 ("empty", () => solver.LoadState(Array.Empty<byte>()), "not a Rivulet fluid state"),
-                ("an older version", () => solver.LoadState(older), "format version 0; this Rivulet reads version 1"),
+                ("an older version", () => solver.LoadState(older), $"format version 0; this Rivulet reads version {Rivulet.Core.State.FluidStateFile.Version}"),
                 ("another solver's scene", () => wcsph.LoadState(state), "another fluid: Dfsph"),
             };
             foreach (var (name, load, says) in cases)

@@ -89,7 +89,7 @@ namespace Rivulet.Tests
             var pose = ObstaclePose.At(new Vector3(0.2f, 0.05f, scene.Container.Center.Z));
             var wind = ForceField.Directional(scene.Container.Center, scene.Container.Size, Quaternion.Identity, Vector3.UnitX, 0.5f, falloff: 0.2f);
             int field = solver.AddForceField(wind);
-            int detector = solver.AddDetector(DetectorVolume.Sphere(new Vector3(0.05f, 0.05f, scene.Container.Center.Z), 0.05f));   // the column's foot
+            int detector = solver.AddDetector(Region.Sphere(new Vector3(0.05f, 0.05f, scene.Container.Center.Z), 0.05f));   // the column's foot
             int seen = 0;
             void Frame()
             {

@@ -9,11 +9,12 @@ namespace Rivulet.Core.Solver
             ReactionSources, ReactionSourcesIn, CellTable, SampleForces, ParticleCount, BoundaryCount, NeighbourCapacity, TimeStep, Tolerance,
             WarmStart, Relaxation, MinIterations, MinNeighbours, Solve, ErrorGroups, FactorEpsilon, CubicNorm, CubicSlope, SpeedLimit,
             DampingFactor, ContactDistance, ObstacleCount, SampleCount, DynamicOffset, BodyAcceleration, SurfaceTension, Viscosity,
-            BoundaryFriction, ContainerMin, ContainerMax;
+            BoundaryFriction, ContainerMin, ContainerMax, Population;
 
         public DfsphIds(IGpuDevice gpu)
         {
             Particles = gpu.PropertyToId("_Particles");
+            Population = gpu.PropertyToId("_Population");
             NextParticles = gpu.PropertyToId("_NextParticles");
             Neighbours = gpu.PropertyToId("_Neighbours");
             Boundary = gpu.PropertyToId("_Boundary");

@@ -206,6 +206,7 @@ namespace Rivulet.Core.Solver
             densityProgram.SetBuffer(reorderKernel, ids.SortPairs, context.Grid.FluidPairs);
             densityProgram.SetBuffer(reorderKernel, ids.ScalarsIn, scalars);
             densityProgram.SetBuffer(reorderKernel, ids.Scalars, scalarsNext);
+            densityProgram.SetBuffer(reorderKernel, ids.Particles, context.Current);
             densityProgram.Dispatch(reorderKernel, groups, 1, 1);
             (scalars, scalarsNext) = (scalarsNext, scalars);
 

@@ -81,6 +81,7 @@ namespace Rivulet.Core.Solver
             Bind(errorKernel, particles, scalars);
             program.SetBuffer(nextKernel, ids.Scalars, scalars);
             program.SetBuffer(nextKernel, ids.Arguments, Arguments);
+            program.SetBuffer(nextKernel, ids.Population, context.Grid.Population);
             for (int k = 0; k < RecordedIterations; k++)
             {
                 program.DispatchIndirect(errorKernel, Arguments, 0);
