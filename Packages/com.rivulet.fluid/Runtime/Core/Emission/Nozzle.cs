@@ -44,8 +44,10 @@ namespace Rivulet.Core.Emission
         public (int U, int V) Lattice(float spacing)
         {
             Vector2 half = Shape == NozzleShape.Disc ? new Vector2(Size.X, Size.X) : Size;
-            return (Math.Max(1, (int)MathF.Round(2f * half.X / spacing)), Math.Max(1, (int)MathF.Round(2f * half.Y / spacing)));
+            return (Across(half.X, spacing), Across(half.Y, spacing));
         }
+
+        static int Across(float half, float spacing) => Math.Max(1, (int)MathF.Round(2f * half / spacing, MidpointRounding.AwayFromZero));
 
         /// <summary>The lattice points inside the opening: a layer's particles (Emitters.compute decides each point the same way).</summary>
         public int SlotsPerLayer(float spacing)

@@ -80,7 +80,7 @@ namespace Rivulet.Core.Solver
             if (arrived.EmissionRefused > 0 && !warnedFull)
             {
                 warnedFull = true;
-                warning?.Invoke($"FluidSolver: all {arrived.LiveCount} particle slots are alive, so emitters skip what they would emit ({arrived.EmissionRefused} particles so far). Raise FluidScene.Capacity (Fluid Body: Capacity) or let sinks remove fluid.");
+                warning?.Invoke($"FluidSolver: the capacity is full ({arrived.LiveCount} particles alive), so emitters skip what they would emit ({arrived.EmissionRefused} particles so far). Raise FluidScene.Capacity (Fluid Body: Capacity) or let sinks remove fluid.");
             }
         }
 

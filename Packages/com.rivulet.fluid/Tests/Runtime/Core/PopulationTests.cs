@@ -85,16 +85,19 @@ namespace Rivulet.Tests
         [TestCase(PressureSolver.Wcsph, 2000)]
         public void TheLiveCountIsEmittedMinusRemoved(PressureSolver kind, int substeps)
         {
-            // A tap over a basin whose floor is a drain: the fluid keeps flowing in and out.
+            // A tap over a basin whose floor is half a drain: the fluid keeps flowing in and out. The tap pours 450
+            // particles a second through 12 slots a layer, a jet of 1.5 m/s.
             const float radius = 0.02f;
             FluidScene scene = EmptyTank(kind, 1500, radius);
             scene.Container = Bounds.FromMinMax(Vector3.Zero, new Vector3(0.4f, 0.5f, 0.4f));
             using var solver = new FluidSolver(Gpu, scene);
-            solver.AddEmitter(Nozzle.Disc(new Vector3(0.2f, 0.4f, 0.2f), Down, 0.05f, 1500f));
+            solver.AddEmitter(Nozzle.Disc(new Vector3(0.2f, 0.4f, 0.2f), Down, 0.08f, 450f));
             solver.AddSink(Region.Box(new Vector3(0.1f, 0.03f, 0.2f), new Vector3(0.1f, 0.03f, 0.2f), Quaternion.Identity));
             var particles = new FluidParticle[solver.ParticleCount];
             SolverStatistics total = default;
             int checks = 0, mostAlive = 0;
+            double particleSteps = 0;
+            long counted = 0;
             while (solver.SubstepCount < substeps)
             {
                 solver.Advance(1f / 60f);
@@ -103,6 +106,8 @@ namespace Rivulet.Tests
                 total.Accumulate(solver.ReadStatistics());
                 solver.ReadParticles(particles);
                 int alive = particles.Count(p => p.IsAlive);
+                particleSteps += (solver.SubstepCount - counted) * (double)alive;   // about: the count at each check
+                counted = solver.SubstepCount;
                 mostAlive = Math.Max(mostAlive, alive);
                 Assert.That(total.LiveCount, Is.EqualTo(total.Emitted - total.Removed), $"live = emitted - removed at substep {solver.SubstepCount}");
                 Assert.That(alive, Is.EqualTo((int)total.LiveCount), $"particles read back alive at substep {solver.SubstepCount}");
@@ -110,16 +115,20 @@ namespace Rivulet.Tests
                 checks++;
             }
             TestContext.WriteLine($"{kind}: {solver.SubstepCount} substeps, {checks} checks: emitted {total.Emitted}, removed {total.Removed}, live {total.LiveCount} (most {mostAlive} of {solver.ParticleCount} slots); " +
-                $"resets {total.Resets}, escapes {total.Escapes}, refused {total.EmissionRefused}");
+                $"resets {total.Resets}, escapes {total.Escapes} ({total.Escapes / particleSteps:P3} of about {particleSteps:F0} particle-steps), refused {total.EmissionRefused}");
             Assert.That(total.Removed, Is.GreaterThan(0), "the drain removed fluid");
             Assert.That(total.Emitted, Is.GreaterThan(total.Removed), "the tap emitted more");
             Assert.That(total.Resets, Is.Zero, "NaN states");
-            // Known and open (issue "Gameplay"): under DFSPH the falling jet drives about 0.2% of particle-steps past the
-            // floor by more than the contact distance (they are put back and counted); WCSPH's short acoustic step has none.
+            Bounds box = solver.Container;
+            Assert.That(particles.Where(p => p.IsAlive).All(p => Vector3.Clamp(p.Position, box.Min, box.Max) == p.Position), Is.True, "every live particle inside the container");
+            // The contact safety net (a centre found more than 0.1 r past a wall is put back and counted as an escape)
+            // never acts under WCSPH, whose acoustic step moves a particle less than that. Under DFSPH's long step a
+            // drop of the jet that lands on the bare floor alone, with too few neighbours for the pressure solve
+            // (its density stays below rho0), can: a few in 10,000 particle-steps. Open in issue "Gameplay".
             if (kind == PressureSolver.Wcsph)
                 Assert.That(total.Escapes, Is.Zero, "escapes");
             else
-                Assert.That(total.Escapes, Is.LessThan(0.005 * solver.SubstepCount * mostAlive), "escaped particle-steps");
+                Assert.That(total.Escapes, Is.LessThan(1e-3 * particleSteps), "escapes per particle-step");
             Assert.That(particles.Where(p => p.IsAlive).All(p => float.IsFinite(p.Position.X + p.Position.Y + p.Position.Z + p.Velocity.X + p.Velocity.Y + p.Velocity.Z)), Is.True);
             TestGpu.AssertHealthy(Gpu);
         }
@@ -166,7 +175,7 @@ namespace Rivulet.Tests
             FluidParticle[] first = Run(), second = Run();
             int alive = first.Count(p => p.IsAlive);
             TestContext.WriteLine($"{kind}: {alive} alive of {first.Length} after 150 substeps; {first.Zip(second, (a, b) => !a.Equals(b)).Count(x => x)} slots differ");
-            Assert.That(alive, Is.GreaterThan(20), "emitted (WCSPH's acoustic step is shorter, so it simulates less time)");
+            Assert.That(alive, Is.GreaterThan(10), "emitted (WCSPH's acoustic step is shorter, so it simulates less time)");
             Assert.That(first, Is.EqualTo(second));
         }
 
@@ -204,14 +213,17 @@ namespace Rivulet.Tests
             FluidScene scene = EmptyTank(PressureSolver.Dfsph, 200, 0.02f);
             scene.Warning = warnings.Add;
             using var solver = new FluidSolver(Gpu, scene);
-            solver.AddEmitter(Nozzle.Disc(new Vector3(0.3f, 0.6f, 0.3f), Down, 0.05f, 2000f));
+            solver.AddEmitter(Nozzle.Disc(new Vector3(0.3f, 0.6f, 0.3f), Down, 0.08f, 600f));
             for (int frame = 0; frame < 30; frame++)
                 solver.Advance(1f / 60f);
             SolverStatistics s = solver.ReadStatistics();
             solver.Advance(1f / 60f);
             TestContext.WriteLine($"live {s.LiveCount} of 200 slots, emitted {s.Emitted}, refused {s.EmissionRefused}; warnings: {string.Join(" | ", warnings)}");
-            Assert.That(s.LiveCount, Is.EqualTo(200));
-            Assert.That(s.Emitted, Is.EqualTo(200));
+            // Each emission holds a slot per candidate until the next sort, so the last layer that fits may leave a few
+            // slots free (at most a layer's worth) rather than splitting the layer.
+            int perLayer = Nozzle.Disc(Vector3.Zero, Down, 0.08f, 600f).SlotsPerLayer(solver.RestSpacing);
+            Assert.That(s.LiveCount, Is.InRange(200 - perLayer, 200));
+            Assert.That(s.Emitted, Is.EqualTo(s.LiveCount));
             Assert.That(s.EmissionRefused, Is.GreaterThan(0));
             Assert.That(warnings.Count(w => w.Contains("Raise FluidScene.Capacity")), Is.EqualTo(1), "warned once");
             TestGpu.AssertHealthy(Gpu);
@@ -271,7 +283,7 @@ namespace Rivulet.Tests
             FluidScene scene = EmptyTank(kind, 900, 0.02f);
             scene.Container = Bounds.FromMinMax(Vector3.Zero, new Vector3(0.3f, 0.4f, 0.3f));
             var solver = new FluidSolver(Gpu, scene);
-            solver.AddEmitter(Nozzle.Disc(new Vector3(0.15f, 0.3f, 0.15f), Down, 0.04f, 1200f));
+            solver.AddEmitter(Nozzle.Disc(new Vector3(0.15f, 0.3f, 0.15f), Down, 0.06f, 340f));   // 9 slots a layer, 1.5 m/s
             solver.AddSink(Region.Box(new Vector3(0.05f, 0.03f, 0.15f), new Vector3(0.05f, 0.03f, 0.15f), Quaternion.Identity));
             return solver;
         }
