@@ -13,7 +13,7 @@ namespace Rivulet.Cli
     {
         public const string Usage =
             "usage: rivulet <command> [options]\n" +
-            "  run <explosion|wave|dam-break|hydrostatic|prefab-explosion|prefab-wave|prefab-dam-break>\n" +
+            "  run <explosion|wave|dam-break|hydrostatic|prefab-explosion|prefab-wave|prefab-dam-break|fountain>\n" +
             "      [--particles N | --radius R] [--seconds S] [--substeps K]\n" +
             "      [--fps F] [--device D] [--out DIR] [--seed N] [--snapshots t1,t2,...] [--width W] [--height H] [--validation]\n" +
             "      [--render surface|points] [--solver dfsph|wcsph] [--time accurate|realtime] [--state-in FILE] [--state-out FILE]\n" +

@@ -66,7 +66,7 @@ namespace Rivulet.Cli.Run
             using var staged = StagedOutput.Prepare(outputFolder, "frames", "snapshots");
             var summary = Simulate(scene, particles, (float)radius, seconds, substeps, fps, device, seed, width, height, snapshotTimes, validation, render == "surface", staged.Folder, errors, interruption, policy, stateIn, stateOut);
             staged.Commit();
-            output.WriteLine($"{scene.Name}: {summary.Particles} particles, {summary.SimulatedSeconds:F3} s simulated in {summary.Substeps} substeps, {summary.WallSeconds:F1} s wall ({summary.SubstepsPerSecond:F0} substeps/s) on {summary.Device}");
+            output.WriteLine($"{scene.Name}: {summary.Particles} particles{(summary.Slots > summary.Particles ? $" alive of {summary.Slots} slots" : "")}, {summary.SimulatedSeconds:F3} s simulated in {summary.Substeps} substeps, {summary.WallSeconds:F1} s wall ({summary.SubstepsPerSecond:F0} substeps/s) on {summary.Device}");
             foreach (string line in summary.Headlines)
                 output.WriteLine("  " + line);
             output.WriteLine($"outputs in {outputFolder}: frames/ ({summary.Frames} PNG), series.csv, summary.json, snapshots/{(scene is DamBreakScene ? ", front.png" : "")}");
@@ -110,6 +110,7 @@ namespace Rivulet.Cli.Run
         {
             public string Device;
             public int Particles;
+            public int Slots;
             public long Substeps;
             public double SimulatedSeconds;
             public double WallSeconds;
@@ -145,7 +146,7 @@ namespace Rivulet.Cli.Run
             float g = solver.Parameters.Gravity.Length();
             SolverStatistics totals = default;
             var progress = new Progress(errors, seconds);
-            int frame = 0, nextSnapshot = 0;
+            int frame = 0, nextSnapshot = 0, liveAtEnd = 0;
             double frameTime = 1.0 / fps;
             var meter = new GameSpeedMeter(solver, QualityPresets.Medium.SubstepCap);
             StepReport lastReport = default;
@@ -153,21 +154,22 @@ namespace Rivulet.Cli.Run
             void Record()
             {
                 solver.ReadParticles(state);
+                int live = liveAtEnd = FlowMeasures.LiveFirst(state, solver.ParticleCount);   // emitters and sinks change it
                 SolverStatistics stats = solver.ReadStatistics();
                 totals.NeighbourOverflows += stats.NeighbourOverflows;
                 totals.Escapes += stats.Escapes;
                 totals.Resets += stats.Resets;
                 totals.MaxNeighbours = Math.Max(totals.MaxNeighbours, stats.MaxNeighbours);
                 meter.AddStatistics(stats);
-                double kinetic = FlowMeasures.KineticEnergy(state, solver.ParticleCount, mass);
+                double kinetic = FlowMeasures.KineticEnergy(state, live, mass);
                 double meanError = 0, maxError = 0;
-                for (int i = 0; i < solver.ParticleCount; i++)
+                for (int i = 0; i < live; i++)
                 {
                     double e = Math.Abs(state[i].Density / rest - 1);
                     meanError += e;
                     maxError = Math.Max(maxError, e);
                 }
-                meanError /= solver.ParticleCount;
+                meanError /= Math.Max(1, live);
                 string front = "";
                 if (scene is DamBreakScene)
                 {
@@ -186,18 +188,18 @@ namespace Rivulet.Cli.Run
                     + $"{lastReport.Substeps},{lastReport.TimeStep:E4},{lastReport.PlannedTimeStep:E4},{GameSpeedMeter.RealTimeFraction(lastReport, meter.SubstepCap):F4},"
                     + $"{stats.DivergenceIterations},{stats.DensityIterations},{stats.DivergenceSolvesAtCap + stats.DensitySolvesAtCap},{stats.ClampedParticleSteps},{stats.CompressionMean:E4},{lastReport.PlannedSpeed:F4}\n"));
 
-                string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={solver.ParticleCount}";
+                string caption = $"{scene.Name} t={solver.SimulatedTime:F2}s n={live}{scene.Caption(solver)}";
                 int obstacleCount = solver.Obstacles.SampleCount;
                 if (obstacleCount > 0)   // the obstacles' samples only: the walls after them never move
                     solver.Boundary.GetData(boundary, solver.StaticBoundaryCount, solver.StaticBoundaryCount, obstacleCount);
                 var obstacles = new ArraySegment<BoundaryParticle>(boundary, solver.StaticBoundaryCount, boundary.Length - solver.StaticBoundaryCount);
                 byte[] pixels = surface != null
                     ? surface.Render(solver, caption, obstacles, obstacleCount)
-                    : splats.Render(state, solver.ParticleCount, obstacles, obstacleCount, solver.ParticleRadius, scene.SpeedScale, caption);
+                    : splats.Render(state, live, obstacles, obstacleCount, solver.ParticleRadius, scene.SpeedScale, caption);
                 PngWriter.Write(Path.Combine(folder, "frames", $"frame_{frame:D4}.png"), frameWidth, frameHeight, pixels);
                 while (nextSnapshot < snapshotTimes.Length && solver.SimulatedTime >= snapshotTimes[nextSnapshot] - 1e-9)
                 {
-                    WriteSnapshot(Path.Combine(folder, "snapshots", string.Create(CultureInfo.InvariantCulture, $"snapshot_t{solver.SimulatedTime:F3}.csv")), state, solver.ParticleCount);
+                    WriteSnapshot(Path.Combine(folder, "snapshots", string.Create(CultureInfo.InvariantCulture, $"snapshot_t{solver.SimulatedTime:F3}.csv")), state, live);
                     nextSnapshot++;
                 }
                 frame++;
@@ -222,7 +224,8 @@ namespace Rivulet.Cli.Run
             var summary = new Summary
             {
                 Device = gpu.Capabilities.DeviceName,
-                Particles = solver.ParticleCount,
+                Particles = liveAtEnd,
+                Slots = solver.ParticleCount,
                 Substeps = solver.SubstepCount,
                 SimulatedSeconds = solver.SimulatedTime,
                 WallSeconds = progress.Elapsed.TotalSeconds,
@@ -233,7 +236,8 @@ namespace Rivulet.Cli.Run
             {
                 ["scene"] = scene.Name,
                 ["device"] = summary.Device,
-                ["particles"] = solver.ParticleCount,
+                ["particles"] = liveAtEnd,
+                ["particle_slots"] = solver.ParticleCount,
                 ["boundary_particles"] = solver.StaticBoundaryCount + solver.Obstacles.SampleCount,
                 ["particle_radius_m"] = solver.Parameters.ParticleRadius,
                 ["support_radius_m"] = solver.Parameters.SupportRadius,

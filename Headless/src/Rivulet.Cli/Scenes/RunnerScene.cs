@@ -13,7 +13,7 @@ namespace Rivulet.Cli.Scenes
     /// <summary>A scene `rivulet run` can simulate: how to build it, what happens during it, how to look at it.</summary>
     public abstract class RunnerScene
     {
-        public static readonly IReadOnlyList<string> Names = new[] { "explosion", "wave", "dam-break", "hydrostatic", "prefab-explosion", "prefab-wave", "prefab-dam-break" };
+        public static readonly IReadOnlyList<string> Names = new[] { "explosion", "wave", "dam-break", "hydrostatic", "prefab-explosion", "prefab-wave", "prefab-dam-break", "fountain" };
 
         public abstract string Name { get; }
 
@@ -38,10 +38,13 @@ namespace Rivulet.Cli.Scenes
         {
         }
 
-        /// <summary>Obstacles to add once the solver exists.</summary>
+        /// <summary>Obstacles (and emitters, sinks, force fields, detectors) to add once the solver exists.</summary>
         public virtual void AddObstacles(FluidSolver solver)
         {
         }
+
+        /// <summary>What the frame's caption adds after the time and the live count (a detector's reading).</summary>
+        public virtual string Caption(FluidSolver solver) => "";
 
         public static RunnerScene Create(string name) => name switch
         {
@@ -52,6 +55,7 @@ namespace Rivulet.Cli.Scenes
             "prefab-explosion" => new PrefabScene(PrefabScene.Event.Explosion),
             "prefab-wave" => new PrefabScene(PrefabScene.Event.Wave),
             "prefab-dam-break" => new PrefabScene(PrefabScene.Event.DamBreak),
+            "fountain" => new FountainScene(),
             _ => throw new UsageException($"unknown scene '{name}'; scenes are {string.Join(", ", Names)}."),
         };
 

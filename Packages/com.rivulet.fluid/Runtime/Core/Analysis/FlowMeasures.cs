@@ -10,6 +10,19 @@ namespace Rivulet.Core.Analysis
     public static class FlowMeasures
     {
         /// <summary>Neighbours within <paramref name="radius"/> of each particle (itself excluded), with the layout's periodic images.</summary>
+        /// <summary>
+        /// Moves the live particles of the first <paramref name="count"/> slots to the front, in their order, and returns
+        /// how many there are (after a substep they are the front already: the sort puts free slots last).
+        /// </summary>
+        public static int LiveFirst(FluidParticle[] particles, int count)
+        {
+            int live = 0;
+            for (int i = 0; i < count; i++)
+                if (particles[i].IsAlive)
+                    particles[live++] = particles[i];
+            return live;
+        }
+
         public static int[] NeighbourCounts(IReadOnlyList<FluidParticle> particles, int count, GridLayout layout, float radius)
         {
             var cells = new Dictionary<uint, List<int>>();
