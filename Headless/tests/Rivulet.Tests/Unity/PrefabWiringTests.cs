@@ -82,6 +82,29 @@ namespace Rivulet.Tests.Unity
         }
 
         [Test]
+        public void TheFountainSampleWiresEveryGameplayComponentToItsFluid()
+        {
+            string scene = Path.Combine(Paths.PackageRoot, "Samples~", "Fountain", "Fountain.unity");
+            var components = Components(scene);
+            string[] gameplay = { "FluidEmitter", "FluidSink", "FluidForceField", "FluidDetector" };
+            Assert.That(components.Keys, Is.SupersetOf(gameplay.Concat(new[] { "FluidBody", "DetectorCounter", "FreeCam", "DemoOverlay" })));
+            foreach (string name in gameplay.Append("DemoOverlay"))
+                Assert.That(Ref(components[name].Fields, "fluid").Groups["fileId"].Value, Is.EqualTo(components["FluidBody"].FileId), $"{name}.fluid = the Fluid Body");
+            Assert.That(Ref(components["DetectorCounter"].Fields, "detector").Groups["fileId"].Value, Is.EqualTo(components["FluidDetector"].FileId), "the counter shows the detector");
+
+            // Every field the scene sets is one the component serializes (its own, or its base classes').
+            var declared = new Regex(@"\[SerializeField\]\s+[\w.<>]+\s+(?<name>\w+)");
+            string Sources(string type) => string.Concat(Directory.GetFiles(Path.Combine(Paths.PackageRoot, "Runtime", "Unity"), "*.cs", SearchOption.AllDirectories)
+                .Where(f => new[] { type, "FluidBodyAttachment", "FluidVolumeBehaviour" }.Contains(Path.GetFileNameWithoutExtension(f))).Select(File.ReadAllText));
+            foreach (string name in gameplay.Concat(new[] { "DetectorCounter" }))
+            {
+                var fields = declared.Matches(Sources(name)).Select(m => m.Groups["name"].Value).ToHashSet();
+                foreach (string set in components[name].Fields.Keys.Where(k => !k.StartsWith("m_")))
+                    Assert.That(fields, Does.Contain(set), $"{name} serializes '{set}'");
+            }
+        }
+
+        [Test]
         public void TheMenuItemCreatesThePrefabThatExists()
         {
             string menu = File.ReadAllText(Path.Combine(Paths.PackageRoot, "Editor", "FluidBodyMenu.cs"));

@@ -30,7 +30,7 @@ namespace Rivulet.Demo
             sinceRefresh = 0f;
             text.Clear();
             text.Append("FPS ").Append(Mathf.RoundToInt(1f / smoothedFrame)).Append('\n');
-            text.Append("Particles ").Append(fluid.ParticleCount).Append('\n');
+            text.Append("Particles ").Append(fluid.ParticleCount).Append(" of ").Append(fluid.Capacity).Append('\n');
             text.Append("Substeps ").Append(fluid.LastStep.Substeps).Append(" x ").Append((fluid.LastStep.TimeStep * 1000f).ToString("F2")).Append(" ms\n");
             text.Append("GPU memory ").Append((fluid.GpuMemoryBytes / (1024 * 1024)).ToString()).Append(" MB\n");
             text.Append("Managed heap ").Append((Profiler.GetMonoUsedSizeLong() / (1024 * 1024)).ToString()).Append(" MB");
