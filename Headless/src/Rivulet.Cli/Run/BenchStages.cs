@@ -96,6 +96,8 @@ namespace Rivulet.Cli.Run
                 case "Rivulet.DfsphScalarsA":
                 case "Rivulet.DfsphScalarsB":
                 case "Rivulet.Accelerations":
+                case "Rivulet.AgesA":
+                case "Rivulet.AgesB":
                     return FluidState;
                 case "Rivulet.Neighbours":
                     return Lists;

@@ -31,6 +31,7 @@ namespace Rivulet.Core.Solver
         readonly DetectorStage detectors;
         readonly SinkStage sinks;
         readonly EmitterStage emitters;
+        readonly LifetimeStage lifetimes;
         readonly BoundaryDensityStage boundaryDensities;
         readonly StatisticsStage statistics;
         readonly IPressureScheme scheme;
@@ -99,6 +100,7 @@ namespace Rivulet.Core.Solver
                 detectors = new DetectorStage(context, scene.MaxDetectors);
                 sinks = new SinkStage(context, scene.MaxSinks);
                 emitters = new EmitterStage(context, scene.MaxEmitters, RestSpacing);
+                lifetimes = new LifetimeStage(context);
                 statistics = context.Own(new StatisticsStage(context));
                 if (parameters.Solver == PressureSolver.Wcsph)
                 {
@@ -265,6 +267,7 @@ namespace Rivulet.Core.Solver
             sources.Apply();
             forceFields.Apply(dt);
             sinks.Apply();
+            lifetimes.Apply(dt);
             emitters.Apply(dt);
 
             gpu.BeginMarker(obstaclesMarker);
@@ -274,6 +277,7 @@ namespace Rivulet.Core.Solver
             gpu.BeginMarker(hashMarker);
             context.Grid.SortFluid(context.Current, context.Next, ParticleCount);
             context.Swap();
+            lifetimes.AfterSort();
             emitters.RangesReady = true;
             int boundaryCount = StaticBoundaryCount + dynamicCount;
             context.Neighbours.Build(context.Current, ParticleCount, context.Boundary, boundaryCount, context.Grid.CellTable);
@@ -334,7 +338,7 @@ namespace Rivulet.Core.Solver
         /// <summary>Loads what <see cref="SaveState"/> wrote for a fluid of this scene; throws <see cref="State.FluidStateException"/>, having changed nothing, when it cannot.</summary>
         public void LoadState(byte[] state) => (SimulatedTime, SubstepCount) = SolverState.Load(Live().StateParts(), state);
 
-        SolverState.Parts StateParts() => new SolverState.Parts { Context = context, Parameters = parameters, Kind = scheme.Kind, Statistics = statistics, Frames = frames, Sources = sources, Emitters = emitters, Dfsph = dfsph };
+        SolverState.Parts StateParts() => new SolverState.Parts { Context = context, Parameters = parameters, Kind = scheme.Kind, Statistics = statistics, Frames = frames, Sources = sources, Emitters = emitters, Lifetimes = lifetimes, Dfsph = dfsph };
 
         /// <summary>Reads and resets the GPU counters (a stall).</summary>
         public SolverStatistics ReadStatistics() => Live().statistics.ReadAndReset();
@@ -343,6 +347,7 @@ namespace Rivulet.Core.Solver
         {
             obstacles.ApplyParameters();
             emitters.ApplyParameters(parameters.RestDensity);
+            lifetimes.ApplyParameters(parameters.ParticleLifetime);
             scheme.ApplyParameters(parameters);
         }
 

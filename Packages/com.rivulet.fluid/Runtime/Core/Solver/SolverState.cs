@@ -21,6 +21,7 @@ namespace Rivulet.Core.Solver
     ///            each one's jet travel since its last layer (f32)
     /// particles  count x 32 bytes (FluidParticle, in cell order; dead slots included)
     /// cells      the cell table of the last sort (cells x 3 x 8 bytes): emission reads the fluid through it
+    /// ages       scenes with room to emit only: count x f32 (each particle's age, the initial fill ageless)
     /// scalars    DFSPH only: count x 16 bytes (alpha, the kappa sums, the last kappa: the solves' warm start)
     /// </code>
     /// Not in it: obstacles and force fields (the scene's components add them again each frame) and the parameters
@@ -38,6 +39,7 @@ namespace Rivulet.Core.Solver
             public FrameStepper Frames;
             public SourceStage Sources;
             public EmitterStage Emitters;
+            public LifetimeStage Lifetimes;
             public DivergenceFreeScheme Dfsph;
         }
 
@@ -52,6 +54,8 @@ namespace Rivulet.Core.Solver
             parts.Context.Grid.Population.GetData(population, 0, 0, population.Length);
             var cells = new ulong[parts.Context.Grid.CellTable.Count];
             parts.Context.Grid.CellTable.GetData(cells, 0, 0, cells.Length);
+            float[] ages = parts.Lifetimes.Enabled ? new float[n] : null;
+            parts.Lifetimes.Ages?.GetData(ages, 0, 0, n);
             Vector4[] scalars = null;
             if (parts.Dfsph != null)
             {
@@ -84,6 +88,8 @@ namespace Rivulet.Core.Solver
                     writer.Write(travel);
                 writer.Write(MemoryMarshal.AsBytes(particles.AsSpan()));
                 writer.Write(MemoryMarshal.AsBytes(cells.AsSpan()));
+                if (ages != null)
+                    writer.Write(MemoryMarshal.AsBytes(ages.AsSpan()));
                 if (scalars != null)
                     writer.Write(MemoryMarshal.AsBytes(scalars.AsSpan()));
             }
@@ -122,6 +128,9 @@ namespace Rivulet.Core.Solver
                 ReadExactly(reader, MemoryMarshal.AsBytes(particles.AsSpan()));
                 var cells = new ulong[parts.Context.Grid.CellTable.Count];
                 ReadExactly(reader, MemoryMarshal.AsBytes(cells.AsSpan()));
+                float[] ages = parts.Lifetimes.Enabled ? new float[n] : null;
+                if (ages != null)
+                    ReadExactly(reader, MemoryMarshal.AsBytes(ages.AsSpan()));
                 Vector4[] scalars = parts.Dfsph != null ? new Vector4[n] : null;
                 if (scalars != null)
                     ReadExactly(reader, MemoryMarshal.AsBytes(scalars.AsSpan()));
@@ -135,6 +144,7 @@ namespace Rivulet.Core.Solver
                 parts.Context.Current.SetData(particles, 0, 0, n);
                 parts.Context.Grid.Population.SetData(population, 0, 0, population.Length);
                 parts.Context.Grid.CellTable.SetData(cells, 0, 0, cells.Length);
+                parts.Lifetimes.Ages?.SetData(ages, 0, 0, n);
                 parts.Emitters.NextId = nextId;
                 parts.Emitters.RangesReady = rangesReady;
                 Array.Copy(travel, parts.Emitters.Travel, travel.Length);

@@ -117,6 +117,12 @@ namespace Rivulet.Core.Sph
         /// </summary>
         public float SpeedLimitFraction { get; set; } = 0.3f;
 
+        /// <summary>
+        /// Seconds an emitted particle lives before it is removed (spray, a fountain that must not fill its basin); 0
+        /// (default) keeps it. The initial fill never expires. Needs a scene with room to emit (FluidScene.Capacity).
+        /// </summary>
+        public float ParticleLifetime { get; set; }
+
         /// <summary>Tangential velocity kept per contact with container walls: 0 = no-slip ... 1 = free slip.</summary>
         public float WallSlip { get; set; } = 1f;
 
@@ -192,6 +198,8 @@ namespace Rivulet.Core.Sph
                 problems.Add($"MinIterations ({MinIterations}) must not exceed MaxIterations ({MaxIterations}).");
             if (!(MaxTimeStep >= MinimumTimeStep && MaxTimeStep <= 0.1f))
                 problems.Add($"MaxTimeStep must be between {MinimumTimeStep} and 0.1 s (got {MaxTimeStep}); 0.01 is the default.");
+            if (!(ParticleLifetime >= 0f) || float.IsInfinity(ParticleLifetime))
+                problems.Add($"ParticleLifetime must be 0 (emitted particles live on) or a positive, finite number of seconds (got {ParticleLifetime}).");
             return problems;
         }
 
