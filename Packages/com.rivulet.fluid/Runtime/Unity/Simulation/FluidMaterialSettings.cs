@@ -6,7 +6,7 @@ namespace Rivulet.Simulation
 {
     /// <summary>
     /// What the fluid is and what acts on it, as the Fluid Body inspector shows them (all live): density,
-    /// viscosities, cohesion, damping, gravity and an external acceleration.
+    /// viscosities, cohesion, damping, gravity, an external acceleration and how long emitted particles live.
     /// </summary>
     [Serializable]
     public sealed class FluidMaterialSettings
@@ -39,6 +39,13 @@ namespace Rivulet.Simulation
         [Tooltip("Extra uniform acceleration (wind, shaking) in m/s^2.")]
         [SerializeField] Vector3 externalAcceleration = default;
 
+        [Tooltip("Seconds an emitted particle lives (spray that must not fill the scene); 0 keeps it. The initial fill never expires. Needs a Capacity above the fill.")]
+        [Min(0f)]
+        [SerializeField] float particleLifetime = 0f;
+
+        /// <summary>Seconds an emitted particle lives; 0 keeps it (applied on the next step).</summary>
+        public float ParticleLifetime { get => particleLifetime; set => particleLifetime = Mathf.Max(0f, value); }
+
         /// <summary>Writes these settings into <paramref name="parameters"/> (scene gravity read now).</summary>
         public void ApplyTo(FluidParameters parameters)
         {
@@ -49,6 +56,7 @@ namespace Rivulet.Simulation
             parameters.Damping = damping;
             parameters.Gravity = (useSceneGravity ? Physics.gravity : gravity).ToCore();
             parameters.ExternalAcceleration = externalAcceleration.ToCore();
+            parameters.ParticleLifetime = particleLifetime;
         }
     }
 }
