@@ -83,6 +83,8 @@ namespace Rivulet.Tests
             FluidScene scene = DamBreak.Create(0.1f, particlesAcross: 8, tankLength: 3f, new FluidParameters { Solver = kind });
             scene.MaxObstacles = 2;
             scene.MaxObstacleSamples = 2048;
+            scene.Capacity = scene.FluidPositions.Count + 3000;   // room to emit, so the ages stage runs too
+            scene.Parameters.ParticleLifetime = 0.05f;
             var solver = new FluidSolver(counting, scene);
             var forces = new ObstacleForce[scene.MaxObstacles];
             int handle = solver.AddObstacle(ObstacleDescription.Sphere(0.03f), ObstaclePose.At(new Vector3(0.2f, 0.05f, scene.Container.Center.Z)));
@@ -90,7 +92,12 @@ namespace Rivulet.Tests
             var wind = ForceField.Directional(scene.Container.Center, scene.Container.Size, Quaternion.Identity, Vector3.UnitX, 0.5f, falloff: 0.2f);
             int field = solver.AddForceField(wind);
             int detector = solver.AddDetector(Region.Sphere(new Vector3(0.05f, 0.05f, scene.Container.Center.Z), 0.05f));   // the column's foot
-            int seen = 0;
+            var tap = Rivulet.Core.Emission.Nozzle.Disc(new Vector3(0.25f, 0.15f, scene.Container.Center.Z), Quaternion.CreateFromAxisAngle(Vector3.UnitX, MathF.PI / 2), 0.02f, 400f);
+            int emitter = solver.AddEmitter(tap);
+            var drain = Region.Box(new Vector3(0.28f, 0.01f, scene.Container.Center.Z), new Vector3(0.02f, 0.01f, 0.02f), Quaternion.Identity);
+            int sink = solver.AddSink(drain);
+            int seen = 0, frames = 0;
+            SolverStatistics last = default;
             void Frame()
             {
                 pose.Position.X += 1e-4f;
@@ -99,8 +106,13 @@ namespace Rivulet.Tests
                 solver.SetForceField(field, wind);
                 seen += solver.ReadDetector(detector).Count;   // gameplay polling its detector every frame
                 solver.ApplyImpulse(pose.Position, 0.05f, 0.1f);
+                tap.Position.X = 0.25f + 1e-4f * (frames % 7);   // a component following its transform every frame
+                solver.SetEmitter(emitter, tap);
+                solver.SetSink(sink, drain);
+                if (++frames % 10 == 0)
+                    solver.EmitBurst(Region.Sphere(new Vector3(0.2f, 0.2f, scene.Container.Center.Z), 0.02f), Vector3.Zero);
                 solver.Advance(1f / 60f);
-                solver.ReadStatistics();
+                last = solver.ReadStatistics();
                 solver.ReadObstacleForces(forces);
             }
             // Warm-up: first-use dictionary growth in the device, and DFSPH's recorded iterations settling from the
@@ -120,6 +132,9 @@ namespace Rivulet.Tests
             Assert.That(counting.ProgramsLoaded, Is.EqualTo(programs), "programs loaded after initialisation");
             Assert.That(counting.LiveBuffers, Is.GreaterThan(0));
             Assert.That(seen, Is.GreaterThan(0), "the detector's counts arrived");
+            TestContext.WriteLine($"emitted {last.Emitted}, removed {last.Removed}, live {last.LiveCount}");
+            Assert.That(last.Emitted, Is.GreaterThan(0), "the tap and the bursts emitted");
+            Assert.That(last.Removed, Is.GreaterThan(0), "the drain or the lifetime removed");
             solver.Dispose();
             Assert.That(counting.LiveBuffers, Is.EqualTo(0), "buffers the solver did not release");
         }
