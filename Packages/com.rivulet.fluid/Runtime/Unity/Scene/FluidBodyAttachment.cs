@@ -40,7 +40,7 @@ namespace Rivulet.Scene
 
         /// <summary>
         /// Describes what to add from the transform now and says whether it can be added; when not, <paramref name="problem"/>
-        /// says why (built only then). Called first each frame: <see cref="AddTo"/> and <see cref="UpdateIn"/> use what it described.
+        /// says why (built only then; null when it is off on purpose, which is not warned about). Called first each frame: <see cref="AddTo"/> and <see cref="UpdateIn"/> use what it described.
         /// </summary>
         protected abstract bool Usable(out string problem);
 
@@ -102,7 +102,7 @@ namespace Rivulet.Scene
                 handle = -1;
             if (!Usable(out string problem))
             {
-                if (!warned)
+                if (!warned && problem != null)   // no problem: switched off on purpose (an emitter not emitting)
                 {
                     warned = true;
                     Debug.LogWarning($"Rivulet: '{name}' ({GetType().Name}) is off: {problem}", this);

@@ -1,4 +1,5 @@
 using Rivulet.Core.Emission;
+using Rivulet.Core.Geometry;
 using Rivulet.Core.Solver;
 using Rivulet.Scene;
 using UnityEngine;
@@ -9,7 +10,8 @@ namespace Rivulet.Sources
     /// A tap or a hose: a round or rectangular nozzle at this transform that emits along its forward axis, in layers
     /// at the fluid's rest spacing, at a rate in particles or litres per second (the jet's speed follows from the rate
     /// and the opening). New particles go into the Fluid Body's free slots (its Capacity) and never onto fluid already
-    /// there; when every slot is alive the emitter skips what it would emit and the body warns once.
+    /// there; when every slot is alive the emitter skips what it would emit and the body warns once. Burst() fills a
+    /// box or sphere at once (a bucket thrown in).
     /// </summary>
     [AddComponentMenu("Rivulet/Fluid Emitter")]
     public sealed class FluidEmitter : FluidBodyAttachment
@@ -19,6 +21,9 @@ namespace Rivulet.Sources
             ParticlesPerSecond = 0,
             LitresPerSecond = 1,
         }
+
+        [Tooltip("Whether the nozzle pours (a tap turned on); Burst works either way.")]
+        [SerializeField] bool emitting = true;
 
         [SerializeField] NozzleShape shape = NozzleShape.Disc;
 
@@ -35,7 +40,47 @@ namespace Rivulet.Sources
         [Min(0f)]
         [SerializeField] float rate = 1f;
 
+        [Tooltip("Burst: the box (oriented and scaled with the transform) or sphere that Burst() fills at the rest spacing.")]
+        [SerializeField] VolumeShape burstShape = VolumeShape.Sphere;
+
+        [Tooltip("Burst: box size, or the sphere's diameter in X, in metres.")]
+        [SerializeField] Vector3 burstSize = new Vector3(0.2f, 0.2f, 0.2f);
+
+        [Tooltip("Burst: speed of the new fluid along the forward axis (m/s).")]
+        [SerializeField] float burstSpeed = 0f;
+
         Nozzle described;   // this frame's nozzle, from Usable (the base asks it first)
+
+        public bool Emitting { get => emitting; set => emitting = value; }
+
+        /// <summary>
+        /// Fills the burst volume at this transform with fluid at the rest spacing, moving at the burst speed along the
+        /// forward axis, at the next substep, wherever it is free (a UnityEvent can call it). False, with the reason
+        /// logged, when the fluid is not simulating, the volume is empty or eight bursts already wait.
+        /// </summary>
+        public bool Burst()
+        {
+            FluidSolver solver = Fluid != null ? Fluid.Solver : null;
+            Vector3 scale = transform.lossyScale, size = Vector3.Scale(burstSize, Vector3.Max(scale, -scale));
+            var region = burstShape == VolumeShape.Sphere
+                ? Region.Sphere(transform.position.ToCore(), 0.5f * burstSize.x * Mathf.Max(Mathf.Abs(scale.x), Mathf.Max(Mathf.Abs(scale.y), Mathf.Abs(scale.z))))
+                : Region.Box(transform.position.ToCore(), (0.5f * size).ToCore(), transform.rotation.ToCore());
+            string problem = solver == null ? "its Fluid Body is not simulating." : !region.IsUsable ? "its burst size must be positive." : null;
+            if (problem == null)
+            {
+                try
+                {
+                    solver.EmitBurst(region, (transform.forward * burstSpeed).ToCore());
+                    return true;
+                }
+                catch (System.InvalidOperationException e)
+                {
+                    problem = e.Message;
+                }
+            }
+            Debug.LogWarning($"Rivulet: '{name}' cannot burst: {problem}", this);
+            return false;
+        }
 
         public NozzleShape Shape { get => shape; set => shape = value; }
 
@@ -66,8 +111,8 @@ namespace Rivulet.Sources
         {
             FluidSolver solver = Fluid != null ? Fluid.Solver : null;
             described = solver == null ? default : Describe(solver.RestSpacing);
-            bool usable = solver != null && described.IsUsable;
-            problem = usable ? null : "its opening and rate must be positive and its transform's scale non-zero.";
+            bool usable = emitting && solver != null && described.IsUsable;
+            problem = usable || !emitting ? null : "its opening and rate must be positive and its transform's scale non-zero.";
             return usable;
         }
 
