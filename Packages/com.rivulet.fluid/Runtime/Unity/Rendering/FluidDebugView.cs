@@ -12,7 +12,8 @@ namespace Rivulet.Rendering
     /// floor as lines (the seed's DrawLines), and fluid or boundary particles as lit spheres (ray-traced sprites
     /// writing depth, fluid coloured by speed) that cast shadows. Everything is drawn as renderers with
     /// Graphics.RenderPrimitives, so the engine draws it in every camera (Scene view included) and the spheres
-    /// into every shadow map, in the Built-in RP and URP alike, with no camera command buffers.
+    /// into every shadow map, in the Built-in RP and URP alike, with no camera command buffers. It needs storage buffers
+    /// in the vertex stage and turns itself off, with one warning, on devices without them (many OpenGL ES phones).
     /// </summary>
     [AddComponentMenu("Rivulet/Fluid Debug View")]
     public sealed class FluidDebugView : MonoBehaviour
@@ -61,6 +62,14 @@ namespace Rivulet.Rendering
             if (fluid == null || debugShader == null || linesShader == null || !debugShader.isSupported || !linesShader.isSupported)
             {
                 Debug.LogError($"Rivulet: Fluid Debug View '{name}' needs a Fluid Body and the 'Hidden/Rivulet/Fluid Debug' and 'Hidden/Rivulet/Fluid Debug Lines' shaders (supported on {SystemInfo.graphicsDeviceType}).", this);
+                enabled = false;
+                return;
+            }
+            if (SystemInfo.maxComputeBufferInputsVertex < 1)
+            {
+                // The spheres and lines read their buffers in the vertex stage, which this device cannot (many OpenGL
+                // ES 3.1 phones): the fluid's own surface has a texture path for that, the debug view does not.
+                Debug.LogWarning($"Rivulet: Fluid Debug View '{name}' is off: {SystemInfo.graphicsDeviceName} ({SystemInfo.graphicsDeviceType}) reads no storage buffers in vertex shaders, which the debug view needs. The fluid's surface still draws; use the debug view in the Editor or on another device.", this);
                 enabled = false;
                 return;
             }
