@@ -149,7 +149,7 @@ namespace Rivulet.Simulation
         public int Capacity
         {
             get => solver?.ParticleCount ?? capacity;
-            set => capacity = Mathf.Max(0, value);   // takes effect when the fluid is built again
+            set => capacity = Mathf.Max(0, value);   // the fluid is built again on the next frame (its buffers change)
         }
 
         public float ParticleRadius => solver?.ParticleRadius ?? ResolveRadius();
@@ -258,6 +258,18 @@ namespace Rivulet.Simulation
             float frameTime = Paused ? 1f / 60f : Mathf.Min(Time.deltaTime, maxFrameTime);
             if (pendingSteps > 0)
                 pendingSteps--;
+            Step(frameTime);
+        }
+
+        /// <summary>
+        /// One frame of <paramref name="frameTime"/> seconds now, as Update runs it: the attachments (fields, detectors,
+        /// sinks, emitters) follow their transforms, the fluid advances, the health and the renderers' copy update. For
+        /// games that step the fluid themselves (set Paused) and for tests; nothing happens while it is not simulating.
+        /// </summary>
+        public void Step(float frameTime)
+        {
+            if (solver == null)
+                return;
             BeforeStep?.Invoke(this, frameTime);
             LastStep = solver.Advance(frameTime);
             Health.AddFrame(solver, LastStep, frameTime);
@@ -418,6 +430,7 @@ namespace Rivulet.Simulation
             hash.Add(maxObstacles);
             hash.Add(maxObstacleSamples);
             hash.Add(maxMeshFieldValues);
+            hash.Add(capacity);
             if (boundary != null)
             {
                 hash.Add(boundary.Size);

@@ -2,7 +2,9 @@ using System.Collections;
 using NUnit.Framework;
 using Rivulet.Core.Gpu;
 using Rivulet.Core.Solver;
+using Rivulet.Scene;
 using Rivulet.Simulation;
+using Rivulet.Sources;
 using UnityEngine;
 using UnityEngine.Profiling;
 using UnityEngine.TestTools;
@@ -40,12 +42,18 @@ namespace Rivulet.Tests
             }
             GameObject instance = Object.Instantiate(prefab);
             var body = instance.GetComponent<FluidBody>();
+            body.Capacity = 40000;   // room for the emitter below (the prefab's fill is Medium's 16,384 or fewer)
             try
             {
                 for (int i = 0; i < 30; i++)
                     yield return null;
                 Assert.That(body.Problem, Is.Null);
                 Assert.That(body.Solver, Is.Not.Null);
+                // Every kind of attachment, following its transform each frame: their per-frame work is measured too.
+                Attach<FluidForceField>(body, new Vector3(0f, -0.3f, 0f));
+                Attach<FluidDetector>(body, new Vector3(0.3f, -0.5f, 0f));
+                Attach<FluidSink>(body, new Vector3(-0.6f, -0.7f, 0f));
+                Attach<FluidEmitter>(body, new Vector3(0f, 0.4f, 0f)).transform.rotation = Quaternion.Euler(90f, 0f, 0f);
 
                 // The package's own per-frame work (what FluidBody.Update runs), counted by a GC.Alloc recorder
                 // enabled around that call only, on this thread: the Editor loop and the Test Runner cannot add to it.
@@ -57,12 +65,8 @@ namespace Rivulet.Tests
                     Assert.Ignore("The GC.Alloc recorder counts nothing in this player (non-development builds); run this test in the Editor or a development build.");
                     yield break;
                 }
-                int samples = AllocationSamples(() =>
-                {
-                    StepReport report = body.Solver.Advance(1f / 60f);
-                    body.Health.AddFrame(body.Solver, report, 1f / 60f);
-                });
-                Assert.That(samples, Is.Zero, "GC.Alloc samples in FluidSolver.Advance and the health update of one frame");
+                int samples = AllocationSamples(() => body.Step(1f / 60f));
+                Assert.That(samples, Is.Zero, "GC.Alloc samples in one frame of the body with its attachments (FluidBody.Step)");
 
                 var particles = new FluidParticle[body.Solver.ParticleCount];
                 body.Solver.ReadParticles(particles);
@@ -83,6 +87,17 @@ namespace Rivulet.Tests
             {
                 Object.Destroy(instance);
             }
+        }
+
+        /// <summary>A child of the body carrying <typeparamref name="T"/>, attached to it at a local position.</summary>
+        static T Attach<T>(FluidBody body, Vector3 localPosition) where T : FluidBodyAttachment
+        {
+            var child = new GameObject(typeof(T).Name);
+            child.transform.SetParent(body.transform, false);
+            child.transform.localPosition = localPosition;
+            T attachment = child.AddComponent<T>();
+            attachment.Fluid = body;
+            return attachment;
         }
 
         /// <summary>GC.Alloc samples <paramref name="work"/> makes on this thread (the recorder enabled around it only).</summary>
