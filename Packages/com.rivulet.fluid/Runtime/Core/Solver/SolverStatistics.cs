@@ -58,8 +58,12 @@ namespace Rivulet.Core.Solver
         /// <summary>Iterations of both solves per substep counted (DFSPH; 0 without substeps).</summary>
         public double IterationsPerSubstep => Steps > 0 ? (DivergenceIterations + (double)DensityIterations) / Steps : 0;
 
-        /// <summary>Share of the particle-steps of <paramref name="particleCount"/> particles whose speed was clamped.</summary>
-        public double ClampedShare(int particleCount) => Steps > 0 && particleCount > 0 ? ClampedParticleSteps / ((double)Steps * particleCount) : 0;
+        /// <summary>
+        /// Share of the particle-steps whose speed was clamped: of the live particle-steps DFSPH counted, or else of
+        /// <paramref name="particleCount"/> particles every substep.
+        /// </summary>
+        public double ClampedShare(int particleCount) => ParticleSteps > 0 ? ClampedParticleSteps / (double)ParticleSteps
+            : Steps > 0 && particleCount > 0 ? ClampedParticleSteps / ((double)Steps * particleCount) : 0;
 
         /// <summary>The counters as the GPU lays them out.</summary>
         public static SolverStatistics From(uint[] slots) => new SolverStatistics
