@@ -272,8 +272,9 @@ namespace Rivulet.Rendering
 
         void UpdateSettings(bool hasSceneColor)
         {
-            settings.Color = color.ToCore();
-            settings.Transparency = hasSceneColor ? transparency : 0f;
+            FluidMaterial liquid = fluid.Liquid;   // a liquid preset on the body draws in its own colour
+            settings.Color = (liquid != null ? liquid.Color : color).ToCore();
+            settings.Transparency = hasSceneColor ? (liquid != null ? liquid.Transparency : transparency) : 0f;
             settings.ReferenceThickness = referenceThickness;
             settings.Refraction = refraction;
             settings.SpriteScale = spriteScale;

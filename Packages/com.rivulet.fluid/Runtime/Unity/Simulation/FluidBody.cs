@@ -64,6 +64,12 @@ namespace Rivulet.Simulation
         [Header("Fluid (live)")]
         [SerializeField] FluidMaterialSettings fluid = new FluidMaterialSettings();
 
+        [Tooltip("A liquid preset (Materials/: Water, Oil, Milk) or your own: replaces the Fluid section's density, viscosity and cohesion, and Render Volume's colour and transparency. Empty: the values above.")]
+        [SerializeField] FluidMaterial liquid = null;
+
+        FluidMaterial appliedLiquid;
+        int appliedLiquidVersion;
+
         [Header("Solver")]
         [SerializeField] FluidSolverSettings solverSettings = new FluidSolverSettings();
 
@@ -155,6 +161,9 @@ namespace Rivulet.Simulation
         public float ParticleRadius => solver?.ParticleRadius ?? ResolveRadius();
 
         public FluidBoundary Boundary => boundary;
+
+        /// <summary>The liquid preset in use (null: the Fluid section's values); a new one applies on the next step.</summary>
+        public FluidMaterial Liquid { get => liquid; set => liquid = value; }
 
         /// <summary>The box the fluid started in (world space), for the debug view.</summary>
         public CoreBounds InitialFluidBounds { get; private set; }
@@ -250,6 +259,8 @@ namespace Rivulet.Simulation
             }
             if (solver == null)
                 return;
+            if (liquid != appliedLiquid || (liquid != null && liquid.Version != appliedLiquidVersion))
+                parametersDirty = true;   // swapped or edited: applies on this step
             if (parametersDirty)
                 ApplyLiveParameters();
             heightQueries.Poll();
@@ -411,6 +422,10 @@ namespace Rivulet.Simulation
                 PeriodicZ = boundary != null && boundary.PeriodicZ,
             };
             fluid.ApplyTo(parameters);
+            if (liquid != null)
+                liquid.ApplyTo(parameters);
+            appliedLiquid = liquid;
+            appliedLiquidVersion = liquid != null ? liquid.Version : 0;
             solverSettings.ApplyTo(parameters);
             return parameters;
         }
