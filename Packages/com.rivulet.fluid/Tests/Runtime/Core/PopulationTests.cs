@@ -8,6 +8,7 @@ using Rivulet.Core.Geometry;
 using Rivulet.Core.Gpu;
 using Rivulet.Core.Setup;
 using Rivulet.Core.Solver;
+using Rivulet.Core.Sort;
 using Rivulet.Core.Sph;
 
 namespace Rivulet.Tests
@@ -133,11 +134,14 @@ namespace Rivulet.Tests
             TestGpu.AssertHealthy(Gpu);
         }
 
-        [TestCase(PressureSolver.Dfsph)]
-        [TestCase(PressureSolver.Wcsph)]
-        public void ASinkRemovesExactlyTheFluidInsideIt(PressureSolver kind)
+        [TestCase(PressureSolver.Dfsph, SortMethod.Counting)]
+        [TestCase(PressureSolver.Wcsph, SortMethod.Counting)]
+        [TestCase(PressureSolver.Dfsph, SortMethod.Bitonic)]
+        public void ASinkRemovesExactlyTheFluidInsideIt(PressureSolver kind, SortMethod sort)
         {
+            // Both sorts put the removed slots last and record the live count (from the bucket starts, or the sorted keys).
             FluidScene scene = TestScenes.SmallDamBreak(kind);
+            scene.SortMethod = sort;
             using var solver = new FluidSolver(Gpu, scene);
             var sink = Region.Sphere(scene.Container.Min + new Vector3(0.05f, 0.08f, 0.5f * scene.Container.Size.Z), 0.04f);
             var particles = new FluidParticle[solver.ParticleCount];
@@ -150,7 +154,7 @@ namespace Rivulet.Tests
             SolverStatistics s = solver.ReadStatistics();
             solver.ReadParticles(particles);
             var alive = new HashSet<uint>(particles.Where(p => p.IsAlive).Select(p => p.Id));
-            TestContext.WriteLine($"{kind}: {inside.Count} of {solver.ParticleCount} particles inside the sink; {s.Removed} removed; {alive.Count} alive");
+            TestContext.WriteLine($"{kind}, {sort} sort: {inside.Count} of {solver.ParticleCount} particles inside the sink; {s.Removed} removed; {alive.Count} alive (live count {s.LiveCount})");
             Assert.That(inside.Count, Is.GreaterThan(10));
             Assert.That(s.Removed, Is.EqualTo(inside.Count));
             Assert.That(alive.Overlaps(inside), Is.False, "every particle inside is gone");
