@@ -192,12 +192,20 @@ namespace Rivulet.UnityCheck
                 int line = Line(script.Syntax.Identifier);
                 if (script.Symbol.ContainingType != null)
                     findings.Add(new Finding("script-nested", tree.FilePath, line, $"{script.Symbol.Name} is nested in {script.Symbol.ContainingType.Name}; Unity can only attach top-level MonoBehaviour/ScriptableObject classes."));
-                else if (script.Symbol.Name != fileName)
+                else if (script.Symbol.Name != fileName && !IsPartInItsOwnFile(script.Symbol, fileName))
                     findings.Add(new Finding("script-file-name", tree.FilePath, line, $"{script.Symbol.Name} must live in {script.Symbol.Name}.cs, or Unity cannot find its script asset (prefabs lose it)."));
                 if (script.Symbol.IsGenericType)
                     findings.Add(new Finding("script-generic", tree.FilePath, line, $"{script.Symbol.Name} is generic; Unity cannot serialize a generic script type."));
             }
         }
+
+        /// <summary>
+        /// A part of a partial script in <c>Name.Part.cs</c> is fine when another part lives in <c>Name.cs</c>: Unity's
+        /// script asset is that file, and the class it names is the whole partial class.
+        /// </summary>
+        static bool IsPartInItsOwnFile(INamedTypeSymbol script, string fileName) =>
+            fileName.StartsWith(script.Name + ".", StringComparison.Ordinal) &&
+            script.DeclaringSyntaxReferences.Any(r => Path.GetFileNameWithoutExtension(r.SyntaxTree.FilePath) == script.Name);
 
         static void CheckMessages(SyntaxTree tree, SemanticModel model, List<Finding> findings)
         {

@@ -48,6 +48,7 @@ namespace Rivulet.Tests.Unity
         }
 
         [TestCase("script-file-name", "Misnamed.cs", 3)]
+        [TestCase("script-file-name", "Orphan.Part.cs", 4)]
         [TestCase("banned-api", "PerFrameSins.cs", 15)]
         [TestCase("banned-api", "PerFrameSins.cs", 16)]
         [TestCase("message-spelling", "PerFrameSins.cs", 20)]
@@ -74,6 +75,7 @@ namespace Rivulet.Tests.Unity
         {
             var findings = LintFixture();
             Assert.That(findings.Where(f => f.Line == 29 || f.Line == 17), Is.Empty, "guarded Input (line 29) and Awake's string SetFloat (line 17)");
+            Assert.That(findings.Where(f => Path.GetFileName(f.File).StartsWith("Split")), Is.Empty, "a partial script whose own file carries its name (Split.cs, Split.Part.cs)");
         }
 
         [Test]
