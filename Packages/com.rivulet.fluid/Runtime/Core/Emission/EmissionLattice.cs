@@ -21,8 +21,11 @@ namespace Rivulet.Core.Emission
         /// <summary>The normalised offset of lattice index <paramref name="index"/> of <paramref name="n"/>: -1..1 across, 0 for one (Emitters.compute RvLatticeOffset).</summary>
         public static float Offset(int index, int n) => n > 1 ? (2f * index - (n - 1f)) / n : 0f;
 
-        /// <summary>The layers a nozzle emits after its jet travelled <paramref name="layers"/> spacings, the newest <paramref name="newest"/> metres out of it.</summary>
-        public static EmissionLattice ForNozzle(in Nozzle nozzle, float spacing, int layers, float newest)
+        /// <summary>
+        /// The layers a nozzle emits after its jet, leaving at <paramref name="jetSpeed"/> (<see cref="Nozzle.JetSpeed"/>),
+        /// travelled <paramref name="layers"/> spacings, the newest <paramref name="newest"/> metres out of it.
+        /// </summary>
+        public static EmissionLattice ForNozzle(in Nozzle nozzle, float spacing, float jetSpeed, int layers, float newest)
         {
             (int nu, int nv) = nozzle.Lattice(spacing);
             Quaternion q = Quaternion.Normalize(nozzle.Rotation);
@@ -33,7 +36,7 @@ namespace Rivulet.Core.Emission
                 AxisU = Vector3.Transform(Vector3.UnitX, q) * spacing,
                 AxisV = Vector3.Transform(Vector3.UnitY, q) * spacing,
                 AxisW = along * spacing,
-                Velocity = along * nozzle.JetSpeed(spacing),
+                Velocity = along * jetSpeed,
                 SizeU = nu,
                 SizeV = nv,
                 SizeW = layers,

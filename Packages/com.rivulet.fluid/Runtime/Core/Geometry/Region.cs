@@ -24,6 +24,13 @@ namespace Rivulet.Core.Geometry
         public bool IsUsable =>
             VolumeChecks.IsKnown(Shape) && VolumeChecks.IsFinite(Center) && VolumeChecks.IsSized(Shape, Extents) && VolumeChecks.IsOriented(Shape, Rotation);
 
+        /// <summary>Throws, naming <paramref name="what"/> ("A sink"), unless the region is usable.</summary>
+        public void Require(string what, string parameter)
+        {
+            if (!IsUsable)
+                throw new System.ArgumentException($"{what} needs a box (positive half sizes, a finite non-zero rotation) or a sphere (a positive radius) at a finite centre; got {this}.", parameter);
+        }
+
         public override string ToString() => $"{Shape} at {Center}, extents {Extents}, rotation {Rotation}";
     }
 }

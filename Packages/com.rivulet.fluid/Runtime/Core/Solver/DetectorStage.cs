@@ -58,7 +58,7 @@ namespace Rivulet.Core.Solver
 
         public int Add(in Region volume)
         {
-            Check(volume);
+            volume.Require("A detector", nameof(volume));
             int handle = detectors.Add(volume);
             readings[handle] = default;
             return handle;
@@ -67,7 +67,7 @@ namespace Rivulet.Core.Solver
         public void Set(int handle, in Region volume)
         {
             detectors.Check(handle);
-            Check(volume);
+            volume.Require("A detector", nameof(volume));
             detectors.Set(handle, volume);
         }
 
@@ -130,12 +130,6 @@ namespace Rivulet.Core.Solver
         {
             packed = detectors.Pack(records, packedSlots);
             volumes.SetData(records, 0, 0, packed);
-        }
-
-        static void Check(in Region volume)
-        {
-            if (!volume.IsUsable)
-                throw new ArgumentException($"A detector needs a box (positive half sizes, a finite non-zero rotation) or a sphere (a positive radius) at a finite centre; got {volume}.", nameof(volume));
         }
     }
 }

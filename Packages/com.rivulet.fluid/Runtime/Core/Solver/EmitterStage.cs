@@ -32,7 +32,7 @@ namespace Rivulet.Core.Solver
         readonly int kernel, populationId, cellTableId, boundaryCountId, sizeU, sizeV, sizeW, shapeId, baseId, firstId,
             centerId, axisU, axisV, axisW, velocityId, regionMinId, regionMaxId, clearanceId, restDensityId;
         readonly Slots<Nozzle> nozzles;
-        readonly float[] travel;
+        readonly float[] travel, jetSpeeds;   // per slot; the speed set when the nozzle is (its lattice is counted then, not every substep)
         readonly EmissionLattice[] bursts = new EmissionLattice[MaxPendingBursts];
         readonly float spacing;
         int pendingBursts, emittedThisSubstep;
@@ -43,6 +43,7 @@ namespace Rivulet.Core.Solver
             this.spacing = spacing;
             nozzles = new Slots<Nozzle>(capacity, "emitter", "FluidScene.MaxEmitters");
             travel = new float[Math.Max(1, capacity)];
+            jetSpeeds = new float[travel.Length];
             IGpuDevice gpu = context.Gpu;
             program = gpu.LoadComputeProgram("Emitters");
             kernel = program.FindKernel("EmitParticles");
@@ -89,7 +90,7 @@ namespace Rivulet.Core.Solver
             Check(nozzle);
             int handle = nozzles.Add(nozzle);
             travel[handle] = 0f;
-            Changed();
+            Changed(handle);
             return handle;
         }
 
@@ -97,21 +98,22 @@ namespace Rivulet.Core.Solver
         {
             nozzles.Check(handle);
             Check(nozzle);
+            Nozzle before = nozzles[handle];
             nozzles.Set(handle, nozzle);
-            Changed();
+            if (before.Shape != nozzle.Shape || before.Size != nozzle.Size || before.Rate != nozzle.Rate)
+                Changed(handle);   // moving or turning it (a component following its transform) changes no speed
         }
 
         public void Remove(int handle)
         {
             nozzles.Remove(handle);
-            Changed();
+            Changed(-1);
         }
 
         /// <summary>Queues a burst for the next substep; returns its candidates (particles if every one lands on free space).</summary>
         public int Burst(in Region region, Vector3 velocity)
         {
-            if (!region.IsUsable)
-                throw new ArgumentException($"A burst needs a box (positive half sizes, a finite non-zero rotation) or a sphere (a positive radius) at a finite centre; got {region}.", nameof(region));
+            region.Require("A burst", nameof(region));
             if (!VolumeChecks.IsFinite(velocity))
                 throw new ArgumentException($"A burst's velocity must be finite; got {velocity}.", nameof(velocity));
             if (pendingBursts == MaxPendingBursts)
@@ -136,8 +138,7 @@ namespace Rivulet.Core.Solver
             {
                 if (!nozzles.IsUsed(slot))
                     continue;
-                Nozzle nozzle = nozzles[slot];
-                travel[slot] += nozzle.JetSpeed(spacing) * dt;
+                travel[slot] += jetSpeeds[slot] * dt;
                 int layers = (int)MathF.Floor(travel[slot] / spacing);
                 if (layers <= 0 || !RangesReady)
                     continue;
@@ -147,7 +148,7 @@ namespace Rivulet.Core.Solver
                     layers = MaxLayersPerSubstep;
                     travel[slot] = 0f;
                 }
-                Dispatch(EmissionLattice.ForNozzle(nozzle, spacing, layers, travel[slot]));
+                Dispatch(EmissionLattice.ForNozzle(nozzles[slot], spacing, jetSpeeds[slot], layers, travel[slot]));
             }
             if (!RangesReady)
                 return;
@@ -181,12 +182,15 @@ namespace Rivulet.Core.Solver
             NextId = (uint)((NextId + (ulong)candidates) % FluidParticle.DeadId);
         }
 
-        void Changed()
+        /// <summary>Takes in the nozzle now in <paramref name="slot"/> (-1: one was removed) and the fastest jet.</summary>
+        void Changed(int slot)
         {
+            if (slot >= 0)
+                jetSpeeds[slot] = nozzles[slot].JetSpeed(spacing);
             float fastest = 0f;
-            for (int slot = 0; slot < nozzles.Capacity; slot++)
-                if (nozzles.IsUsed(slot))
-                    fastest = MathF.Max(fastest, nozzles[slot].JetSpeed(spacing));
+            for (int k = 0; k < nozzles.Capacity; k++)
+                if (nozzles.IsUsed(k))
+                    fastest = MathF.Max(fastest, jetSpeeds[k]);
             MaxJetSpeed = fastest;
         }
 

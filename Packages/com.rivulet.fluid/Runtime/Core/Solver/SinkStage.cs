@@ -38,14 +38,14 @@ namespace Rivulet.Core.Solver
 
         public int Add(in Region region)
         {
-            Check(region);
+            region.Require("A sink", nameof(region));
             return sinks.Add(region);
         }
 
         public void Set(int handle, in Region region)
         {
             sinks.Check(handle);
-            Check(region);
+            region.Require("A sink", nameof(region));
             sinks.Set(handle, region);
         }
 
@@ -67,12 +67,6 @@ namespace Rivulet.Core.Solver
             program.SetBuffer(kernel, sinksId, buffer);
             program.SetBuffer(kernel, populationId, context.Grid.Population);
             program.Dispatch(kernel, context.Groups, 1, 1);
-        }
-
-        static void Check(in Region region)
-        {
-            if (!region.IsUsable)
-                throw new ArgumentException($"A sink needs a box (positive half sizes, a finite non-zero rotation) or a sphere (a positive radius) at a finite centre; got {region}.", nameof(region));
         }
     }
 }

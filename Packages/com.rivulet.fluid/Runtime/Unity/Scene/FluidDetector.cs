@@ -50,20 +50,10 @@ namespace Rivulet.Scene
         /// <summary>Raised after each new count arrived.</summary>
         public event Action<FluidDetector> CountChanged;
 
-        /// <summary>The volume as the solver takes it, from the transform now.</summary>
-        public Region Describe()
-        {
-            var (center, rotation, extents) = Placement();
-            return new Region { Shape = Shape, Center = center, Rotation = rotation, Extents = extents };
-        }
+        /// <summary>The region as the solver takes it, from the transform now.</summary>
+        public Region Describe() => DescribeRegion();
 
-        protected override bool Usable(out string problem)
-        {
-            described = Describe();
-            bool usable = described.IsUsable;
-            problem = usable ? null : "its size must be positive and its transform's scale non-zero.";
-            return usable;
-        }
+        protected override bool Usable(out string problem) => UsableRegion(out described, out problem);
 
         protected override int AddTo(FluidSolver solver)
         {

@@ -11,6 +11,22 @@ namespace Rivulet.Scene
     /// </summary>
     public abstract class FluidVolumeBehaviour : FluidBodyAttachment
     {
+        /// <summary>The volume as a region (detectors, sinks), from the transform now.</summary>
+        public Region DescribeRegion()
+        {
+            var (center, rotation, extents) = Placement();
+            return new Region { Shape = shape, Center = center, Rotation = rotation, Extents = extents };
+        }
+
+        /// <summary>The region now, and whether a solver takes it; <paramref name="problem"/> says why not.</summary>
+        protected bool UsableRegion(out Region region, out string problem)
+        {
+            region = DescribeRegion();
+            bool usable = region.IsUsable;
+            problem = usable ? null : "its size must be positive and its transform's scale non-zero.";
+            return usable;
+        }
+
         [SerializeField] VolumeShape shape = VolumeShape.Box;
 
         [Tooltip("Box size in metres, scaled by the transform.")]
