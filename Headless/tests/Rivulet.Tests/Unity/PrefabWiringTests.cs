@@ -48,6 +48,15 @@ namespace Rivulet.Tests.Unity
             return result;
         }
 
+        /// <summary>The top-level fields of the block of class <paramref name="classId"/> and id <paramref name="fileId"/> in a Unity YAML file (stripped or not).</summary>
+        static Dictionary<string, string> Block(string text, string classId, string fileId)
+        {
+            Match block = Regex.Match(text, @"^--- !u!" + classId + " &" + fileId + @"( stripped)?\r?\n(?<body>(?:(?!--- ).*\r?\n?)*)", RegexOptions.Multiline);
+            Assert.That(block.Success, Is.True, $"a block !u!{classId} &{fileId}");
+            return block.Groups["body"].Value.Split('\n').Select(l => Field.Match(l.TrimEnd('\r'))).Where(m => m.Success)
+                .ToDictionary(m => m.Groups["name"].Value, m => m.Groups["value"].Value);
+        }
+
         static Match Ref(Dictionary<string, string> fields, string name)
         {
             Assert.That(fields.ContainsKey(name), Is.True, $"field {name} is serialized");
@@ -95,11 +104,26 @@ namespace Rivulet.Tests.Unity
             string water = MetaFiles.Guid(Path.Combine(Paths.PackageRoot, "Materials", "Water.asset.meta"));
             Assert.That(Regex.IsMatch(File.ReadAllText(scene), @"propertyPath: liquid\s+value: *\r?\n\s+objectReference: \{fileID: 11400000, guid: " + water + @", type: 2\}"), Is.True, "the Fluid Body's Liquid is the Water preset");
 
+            // The basin starts at rest: a Fluid Start State, added to the Fluid Body's prefab instance (listed in its
+            // m_AddedComponents) on the GameObject that holds the Fluid Body, prewarms it.
+            string text = File.ReadAllText(scene), prefabGuid = Guid("Prefabs/Fluid Body.prefab");
+            var start = components["FluidStartState"];
+            var body = components["FluidBody"].Fields;
+            Assert.That(Ref(body, "m_CorrespondingSourceObject").Groups["guid"].Value, Is.EqualTo(prefabGuid), "the Fluid Body is the prefab's");
+            string bodyHolder = Ref(Block(File.ReadAllText(Path.Combine(Paths.ProjectRoot, PrefabPath)), "114", Ref(body, "m_CorrespondingSourceObject").Groups["fileId"].Value), "m_GameObject").Groups["fileId"].Value;
+            var holder = Block(text, "1", Ref(start.Fields, "m_GameObject").Groups["fileId"].Value);
+            Assert.That(Ref(holder, "m_CorrespondingSourceObject").Groups["fileId"].Value, Is.EqualTo(bodyHolder), "the start state sits on the Fluid Body's GameObject");
+            Assert.That(Ref(holder, "m_CorrespondingSourceObject").Groups["guid"].Value, Is.EqualTo(prefabGuid));
+            Assert.That(Ref(holder, "m_PrefabInstance").Groups["fileId"].Value, Is.EqualTo(Ref(body, "m_PrefabInstance").Groups["fileId"].Value), "of the same prefab instance");
+            Assert.That(Regex.IsMatch(text, @"m_AddedComponents:\s+- targetCorrespondingSourceObject: \{fileID: " + bodyHolder + ", guid: " + prefabGuid
+                + @", type: 3\}\s+insertIndex: -1\s+addedObject: \{fileID: " + start.FileId + @"\}"), Is.True, "the instance lists the start state as an added component");
+            Assert.That(float.Parse(start.Fields["prewarmSeconds"], System.Globalization.CultureInfo.InvariantCulture), Is.GreaterThan(0f), "the basin is prewarmed");
+
             // Every field the scene sets is one the component serializes (its own, or its base classes').
             var declared = new Regex(@"\[SerializeField\]\s+[\w.<>]+\s+(?<name>\w+)");
             string Sources(string type) => string.Concat(Directory.GetFiles(Path.Combine(Paths.PackageRoot, "Runtime", "Unity"), "*.cs", SearchOption.AllDirectories)
                 .Where(f => new[] { type, "FluidBodyAttachment", "FluidVolumeBehaviour" }.Contains(Path.GetFileNameWithoutExtension(f))).Select(File.ReadAllText));
-            foreach (string name in gameplay.Concat(new[] { "DetectorCounter" }))
+            foreach (string name in gameplay.Concat(new[] { "DetectorCounter", "FluidStartState" }))
             {
                 var fields = declared.Matches(Sources(name)).Select(m => m.Groups["name"].Value).ToHashSet();
                 foreach (string set in components[name].Fields.Keys.Where(k => !k.StartsWith("m_")))
