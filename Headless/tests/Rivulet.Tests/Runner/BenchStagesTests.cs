@@ -31,14 +31,14 @@ namespace Rivulet.Tests.Runner
         [Test]
         public void DispatchesOutsideIterationsKeepEachSolvesWarmStart()
         {
-            // Two solves, each: begin, warm-start pressure pass, then 3 iterations of error, decision and pressure.
+            // Two solves, each: begin, warm-start pressure pass, then 3 iterations of error, decision (the last one recording the solve's statistics) and pressure.
             var calls = new Dictionary<string, double>
             {
                 ["GridHash.HashParticles"] = 1, ["NeighbourList.BuildLists"] = 1, ["DfsphSolve.BeginSolve"] = 2,
                 ["DfsphSolve.ApplyPressure"] = 2 + 6, ["DfsphSolve.DensityError"] = 3, ["DfsphSolve.DivergenceError"] = 3,
-                ["DfsphSolve.NextIteration"] = 6, ["DfsphSolve.FinishSolve"] = 2,
+                ["DfsphSolve.NextIteration"] = 6,
             };
-            Assert.That(BenchStages.DispatchesOutsideIterations(calls), Is.EqualTo(1 + 1 + 2 + 2 + 2));
+            Assert.That(BenchStages.DispatchesOutsideIterations(calls), Is.EqualTo(1 + 1 + 2 + 2));
         }
 
         static readonly string[] ByDesignOther = { "Rivulet.ForceFields", "Rivulet.Detectors", "Rivulet.DetectorSums", "Rivulet.Sinks", "Rivulet.Population" };

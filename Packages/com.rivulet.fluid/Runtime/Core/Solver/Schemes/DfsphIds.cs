@@ -7,7 +7,7 @@ namespace Rivulet.Core.Solver
     {
         public readonly int Particles, NextParticles, Neighbours, Boundary, Scalars, ScalarsIn, SortPairs, Arguments, Statistics, Obstacles, ObstacleFields,
             ReactionSources, ReactionSourcesIn, CellTable, SampleForces, ParticleCount, BoundaryCount, TimeStep, Tolerance,
-            WarmStart, Relaxation, MinIterations, MinNeighbours, Solve, ErrorGroups, FactorEpsilon, CubicNorm, CubicSlope, SpeedLimit,
+            WarmStart, Relaxation, MinIterations, RecordedIterations, MinNeighbours, Solve, ErrorGroups, FactorEpsilon, CubicNorm, CubicSlope, SpeedLimit,
             DampingFactor, ContactDistance, ObstacleCount, SampleCount, DynamicOffset, BodyAcceleration, SurfaceTension, Viscosity,
             BoundaryFriction, ContainerMin, ContainerMax, Population;
 
@@ -36,6 +36,7 @@ namespace Rivulet.Core.Solver
             WarmStart = gpu.PropertyToId("_WarmStart");
             Relaxation = gpu.PropertyToId("_Relaxation");
             MinIterations = gpu.PropertyToId("_MinIterations");
+            RecordedIterations = gpu.PropertyToId("_RecordedIterations");
             MinNeighbours = gpu.PropertyToId("_MinNeighbours");
             Solve = gpu.PropertyToId("_Solve");
             ErrorGroups = gpu.PropertyToId("_ErrorGroups");

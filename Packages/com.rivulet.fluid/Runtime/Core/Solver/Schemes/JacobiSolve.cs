@@ -23,7 +23,7 @@ namespace Rivulet.Core.Solver
         readonly DfsphIds ids;
         readonly IComputeProgram program;
         readonly uint kind;
-        readonly int beginKernel, errorKernel, nextKernel, applyKernel, finishKernel;
+        readonly int beginKernel, errorKernel, nextKernel, applyKernel;
         readonly uint[] readback = new uint[ArgumentSlots];
 
         public JacobiSolve(SolverContext context, DfsphIds ids, IComputeProgram program, uint kind, int firstRecorded)
@@ -38,7 +38,6 @@ namespace Rivulet.Core.Solver
             errorKernel = program.FindKernel(kind == DensitySolve ? "DensityError" : "DivergenceError");
             nextKernel = program.FindKernel("NextIteration");
             applyKernel = program.FindKernel("ApplyPressure");
-            finishKernel = program.FindKernel("FinishSolve");
             RecordedIterations = System.Math.Max(1, firstRecorded);
         }
 
@@ -63,7 +62,7 @@ namespace Rivulet.Core.Solver
             Record(wanted, minimum, maximum);
         }
 
-        /// <summary>Records the solve: warm start, then <see cref="RecordedIterations"/> iterations, then its statistics.</summary>
+        /// <summary>Records the solve: warm start, then <see cref="RecordedIterations"/> iterations, the one that ends it adding its statistics.</summary>
         public void Run(IGpuBuffer particles, IGpuBuffer scalars, float dt, float tolerance, float warmStart, int minimumIterations)
         {
             int groups = context.Groups;
@@ -72,6 +71,7 @@ namespace Rivulet.Core.Solver
             program.SetFloat(ids.Tolerance, tolerance);
             program.SetFloat(ids.WarmStart, warmStart);
             program.SetInt(ids.MinIterations, minimumIterations);
+            program.SetInt(ids.RecordedIterations, RecordedIterations);
             program.SetBuffer(beginKernel, ids.Particles, particles);
             program.SetBuffer(beginKernel, ids.Scalars, scalars);
             program.SetBuffer(beginKernel, ids.Arguments, Arguments);
@@ -82,15 +82,13 @@ namespace Rivulet.Core.Solver
             program.SetBuffer(nextKernel, ids.Scalars, scalars);
             program.SetBuffer(nextKernel, ids.Arguments, Arguments);
             program.SetBuffer(nextKernel, ids.Population, context.Grid.Population);
+            program.SetBuffer(nextKernel, ids.Statistics, context.Statistics);
             for (int k = 0; k < RecordedIterations; k++)
             {
                 program.DispatchIndirect(errorKernel, Arguments, 0);
                 program.Dispatch(nextKernel, 1, 1, 1);
                 program.DispatchIndirect(applyKernel, Arguments, 0);
             }
-            program.SetBuffer(finishKernel, ids.Arguments, Arguments);
-            program.SetBuffer(finishKernel, ids.Statistics, context.Statistics);
-            program.Dispatch(finishKernel, 1, 1, 1);
         }
 
         void Bind(int kernel, IGpuBuffer particles, IGpuBuffer scalars)
