@@ -25,7 +25,7 @@ namespace Rivulet.Core.Grid
         readonly CountingSort counting;
         readonly int hashParticles, hashBoundary, reorderParticles, reorderBoundary, clearCells, findRanges, rangesFromStarts;
         readonly int particlesId, sortedParticlesId, boundarySourceId, boundaryId, pairsId, sortedPairsId, cellTableId;
-        readonly int particleCountId, hashCountId, boundaryCapacityId, targetOffsetId, clearSetsId, rangeSetId, bucketStartsId, populationId;
+        readonly int particleCountId, hashCountId, boundaryCapacityId, targetOffsetId, clearSetsId, rangeSetId, bucketStartsId, populationId, sortCountsId, clearCountId;
         readonly IGpuBuffer fluidPairs;
         readonly IGpuBuffer boundaryPairs;
         bool disposed;
@@ -61,6 +61,8 @@ namespace Rivulet.Core.Grid
             rangeSetId = gpu.PropertyToId("_RangeSet");
             bucketStartsId = gpu.PropertyToId("_BucketStarts");
             populationId = gpu.PropertyToId("_Population");
+            sortCountsId = gpu.PropertyToId("_SortCounts");
+            clearCountId = gpu.PropertyToId("_ClearCount");
 
             try
             {
@@ -132,7 +134,7 @@ namespace Rivulet.Core.Grid
             program.SetInt(hashCountId, count);
             program.SetBuffer(hashParticles, particlesId, particles);
             program.SetBuffer(hashParticles, pairsId, fluidPairs);
-            program.Dispatch(hashParticles, groups, 1, 1);
+            DispatchHash(hashParticles, count);
             SortPairs(fluidPairs, count);
             program.SetBuffer(reorderParticles, particlesId, particles);
             program.SetBuffer(reorderParticles, sortedPairsId, fluidPairs);
@@ -162,7 +164,7 @@ namespace Rivulet.Core.Grid
             program.SetInt(targetOffsetId, offset);
             program.SetBuffer(hashBoundary, boundarySourceId, source);
             program.SetBuffer(hashBoundary, pairsId, boundaryPairs);
-            program.Dispatch(hashBoundary, groups, 1, 1);
+            DispatchHash(hashBoundary, count);
             SortPairs(boundaryPairs, count);
             program.SetBuffer(reorderBoundary, boundarySourceId, source);
             program.SetBuffer(reorderBoundary, sortedPairsId, boundaryPairs);
@@ -171,10 +173,23 @@ namespace Rivulet.Core.Grid
             Ranges(boundaryPairs, count, offset, set);
         }
 
+        /// <summary>
+        /// A hash pass over <paramref name="count"/> elements that also zeroes the counting sort's buckets for the sort
+        /// after it (the last sort's ranges have been read by then), so that sort needs no clearing pass of its own.
+        /// With the bitonic sort there is nothing to zero; the binding is then the population buffer, left untouched.
+        /// </summary>
+        void DispatchHash(int kernel, int count)
+        {
+            int zeroed = counting?.CountSlots ?? 0;
+            program.SetInt(clearCountId, zeroed);
+            program.SetBuffer(kernel, sortCountsId, counting?.Counts ?? Population);
+            program.Dispatch(kernel, DispatchSize.GroupsFor(Math.Max(count, zeroed), DispatchSize.ThreadsPerGroup), 1, 1);
+        }
+
         void SortPairs(IGpuBuffer pairs, int count)
         {
             if (counting != null)
-                counting.Sort(pairs, count);
+                counting.SortZeroed(pairs, count);
             else
                 bitonic.Sort(pairs, count);
         }

@@ -8,7 +8,7 @@ namespace Rivulet.Core.Sort
     /// A stable counting sort of <see cref="SortPair"/>s by key, in place, on the GPU
     /// (Shaders/Compute/Sort/CountingSort.compute): the pairs come out ordered by key, and within a key in their
     /// input order, bit for bit the same on every run whatever order the GPU's atomics took. Keys at or above
-    /// <see cref="KeyCount"/> share one last bucket (in input order). Seven to nine dispatches whatever the count
+    /// <see cref="KeyCount"/> share one last bucket (in input order). Six to nine dispatches whatever the count
     /// (the scan of the bucket counts adds two per level above one group), against the bitonic sort's log2(n)^2 / 2.
     /// After a sort, <see cref="BucketStarts"/> holds where each key's pairs begin.
     /// </summary>
@@ -72,8 +72,23 @@ namespace Rivulet.Core.Sort
         /// <summary>After <see cref="Sort"/>: uint per bucket, where its pairs start; [KeyCount + 1] is the total.</summary>
         public IGpuBuffer BucketStarts => counts;
 
+        /// <summary>The bucket counts and tickets the next sort accumulates into: <see cref="CountSlots"/> uints.</summary>
+        public IGpuBuffer Counts => counts;
+
+        /// <summary>How many slots of <see cref="Counts"/> must be 0 when a sort starts.</summary>
+        public int CountSlots => 2 * KeyCount + 3;
+
         /// <summary>Sorts pairs[0..count) by key, stably. Dispatches only: no allocation, no readback.</summary>
-        public void Sort(IGpuBuffer pairs, int count)
+        public void Sort(IGpuBuffer pairs, int count) => Sort(pairs, count, countsZeroed: false);
+
+        /// <summary>
+        /// As <see cref="Sort(IGpuBuffer, int)"/>, when the pass that wrote the pairs also zeroed
+        /// <see cref="Counts"/>[0 .. <see cref="CountSlots"/>) after the last sort's results were read (GridHash's hash
+        /// passes do): one dispatch fewer.
+        /// </summary>
+        public void SortZeroed(IGpuBuffer pairs, int count) => Sort(pairs, count, countsZeroed: true);
+
+        void Sort(IGpuBuffer pairs, int count, bool countsZeroed)
         {
             if (disposed)
                 throw new ObjectDisposedException(nameof(CountingSort));
@@ -89,7 +104,8 @@ namespace Rivulet.Core.Sort
             int groups = DispatchSize.GroupsFor(count, DispatchSize.ThreadsPerGroup);
             BindScratch();
             program.SetInt(countId, count);
-            program.Dispatch(clearKernel, DispatchSize.GroupsFor(2 * KeyCount + 3, DispatchSize.ThreadsPerGroup), 1, 1);
+            if (!countsZeroed)
+                program.Dispatch(clearKernel, DispatchSize.GroupsFor(CountSlots, DispatchSize.ThreadsPerGroup), 1, 1);
             program.SetBuffer(rankKernel, pairsId, pairs);
             program.Dispatch(rankKernel, groups, 1, 1);
             scan.ScanExclusive(counts, KeyCount + 2);
