@@ -119,6 +119,7 @@ namespace Rivulet.Cli.Run
                 case "Rivulet.SortHeads":
                 case "Rivulet.SortRecords":
                 case "Rivulet.SortCounts":
+                case "Rivulet.LiveArguments":
                     return Grid;
                 default:
                     return bufferName.StartsWith("PrefixSum.", StringComparison.Ordinal) ? Grid : OtherBuffers;

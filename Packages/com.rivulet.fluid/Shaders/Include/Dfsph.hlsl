@@ -25,6 +25,7 @@
 #define RV_ARG_ITERATIONS 3
 #define RV_ARG_CONVERGED 4
 #define RV_ARG_ERROR 5
+#define RV_ARG_LIVE_GROUPS 6   // the groups over the live particles this solve runs with (its error sums' count)
 #define RV_ARG_COUNT 8
 
 #endif

@@ -25,7 +25,7 @@ namespace Rivulet.Core.Grid
         readonly CountingSort counting;
         readonly int hashParticles, hashBoundary, reorderParticles, reorderBoundary, clearCells, findRanges, rangesFromStarts;
         readonly int particlesId, sortedParticlesId, boundarySourceId, boundaryId, pairsId, sortedPairsId, cellTableId;
-        readonly int particleCountId, hashCountId, boundaryCapacityId, targetOffsetId, clearSetsId, rangeSetId, bucketStartsId, populationId, sortCountsId, clearCountId;
+        readonly int particleCountId, hashCountId, boundaryCapacityId, targetOffsetId, clearSetsId, rangeSetId, bucketStartsId, populationId, sortCountsId, clearCountId, liveArgumentsId;
         readonly IGpuBuffer fluidPairs;
         readonly IGpuBuffer boundaryPairs;
         bool disposed;
@@ -63,12 +63,15 @@ namespace Rivulet.Core.Grid
             populationId = gpu.PropertyToId("_Population");
             sortCountsId = gpu.PropertyToId("_SortCounts");
             clearCountId = gpu.PropertyToId("_ClearCount");
+            liveArgumentsId = gpu.PropertyToId("_LiveArguments");
 
             try
             {
                 CellTable = gpu.CreateBuffer("Rivulet.CellTable", GpuBufferType.Structured, layout.CellCount * SetCount, 8);
                 Population = gpu.CreateBuffer("Rivulet.Population", GpuBufferType.Structured, PopulationSlots, sizeof(uint));
                 Population.SetData(new uint[PopulationSlots], 0, 0, PopulationSlots);
+                LiveArguments = gpu.CreateBuffer("Rivulet.LiveArguments", GpuBufferType.IndirectArguments, 3, sizeof(uint));
+                LiveArguments.SetData(new uint[] { (uint)DispatchSize.GroupsFor(Math.Max(1, maxFluid), DispatchSize.ThreadsPerGroup), 1u, 1u }, 0, 0, 3);
                 int fluidLength = Math.Max(1, maxFluid), boundaryLength = Math.Max(1, maxBoundarySet);
                 if (method == SortMethod.Bitonic)
                 {
@@ -108,6 +111,14 @@ namespace Rivulet.Core.Grid
         /// particles emitted, removed and refused for want of a free slot since the solver started.
         /// </summary>
         public IGpuBuffer Population { get; }
+
+        /// <summary>
+        /// Indirect arguments over the live particles of the last fluid sort: (max(1, groups of
+        /// <see cref="DispatchSize.ThreadsPerGroup"/> covering the live count), 1, 1), written by the fluid's range
+        /// pass with the live count. The live particles are slots [0, live) after a sort, so per-particle passes that
+        /// work in place dispatch over them alone; passes that copy every slot into the other state buffer cannot.
+        /// </summary>
+        public IGpuBuffer LiveArguments { get; }
 
         /// <summary>The sorted (cell, index) pairs of the last fluid hash.</summary>
         public IGpuBuffer FluidPairs => fluidPairs;
@@ -205,6 +216,7 @@ namespace Rivulet.Core.Grid
                 program.SetBuffer(rangesFromStarts, bucketStartsId, counting.BucketStarts);
                 program.SetBuffer(rangesFromStarts, cellTableId, CellTable);
                 program.SetBuffer(rangesFromStarts, populationId, Population);
+                program.SetBuffer(rangesFromStarts, liveArgumentsId, LiveArguments);
                 program.Dispatch(rangesFromStarts, DispatchSize.GroupsFor(Layout.CellCount, DispatchSize.ThreadsPerGroup), 1, 1);
                 return;
             }
@@ -212,6 +224,7 @@ namespace Rivulet.Core.Grid
             program.SetBuffer(findRanges, sortedPairsId, pairs);
             program.SetBuffer(findRanges, cellTableId, CellTable);
             program.SetBuffer(findRanges, populationId, Population);
+            program.SetBuffer(findRanges, liveArgumentsId, LiveArguments);
             program.Dispatch(findRanges, DispatchSize.GroupsFor(count, DispatchSize.ThreadsPerGroup), 1, 1);
         }
 
@@ -222,6 +235,7 @@ namespace Rivulet.Core.Grid
             disposed = true;
             CellTable?.Dispose();
             Population?.Dispose();
+            LiveArguments?.Dispose();
             fluidPairs?.Dispose();
             boundaryPairs?.Dispose();
             counting?.Dispose();

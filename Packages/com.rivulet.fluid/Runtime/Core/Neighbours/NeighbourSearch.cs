@@ -86,7 +86,8 @@ namespace Rivulet.Core.Neighbours
             return Math.Max(MinimumCapacity, capacity);
         }
 
-        public void Build(IGpuBuffer particles, int particleCount, IGpuBuffer boundary, int boundaryCount, IGpuBuffer cellTable)
+        /// <param name="liveArguments">Indirect arguments over the live particles (slots [0, live) of a sorted state), or null to build every slot's list.</param>
+        public void Build(IGpuBuffer particles, int particleCount, IGpuBuffer boundary, int boundaryCount, IGpuBuffer cellTable, IGpuBuffer liveArguments = null)
         {
             if (particleCount <= 0)
                 return;
@@ -96,7 +97,10 @@ namespace Rivulet.Core.Neighbours
             program.SetBuffer(buildKernel, boundaryId, boundary);
             program.SetBuffer(buildKernel, cellTableId, cellTable);
             program.SetBuffer(buildKernel, neighboursId, Lists);
-            program.Dispatch(buildKernel, DispatchSize.GroupsFor(particleCount, DispatchSize.ThreadsPerGroup), 1, 1);
+            if (liveArguments != null)
+                program.DispatchIndirect(buildKernel, liveArguments, 0);
+            else
+                program.Dispatch(buildKernel, DispatchSize.GroupsFor(particleCount, DispatchSize.ThreadsPerGroup), 1, 1);
         }
 
         public void Dispose() => Lists.Dispose();

@@ -280,7 +280,7 @@ namespace Rivulet.Core.Solver
             lifetimes.AfterSort();
             emitters.RangesReady = true;
             int boundaryCount = StaticBoundaryCount + dynamicCount;
-            context.Neighbours.Build(context.Current, ParticleCount, context.Boundary, boundaryCount, context.Grid.CellTable);
+            context.Neighbours.Build(context.Current, ParticleCount, context.Boundary, boundaryCount, context.Grid.CellTable, context.LiveArguments);
             gpu.EndMarker(hashMarker);
 
             scheme.Step(dt, boundaryCount, dynamicCount);

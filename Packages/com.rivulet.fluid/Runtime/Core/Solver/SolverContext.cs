@@ -88,6 +88,27 @@ namespace Rivulet.Core.Solver
         /// <summary>Groups of <see cref="DispatchSize.ThreadsPerGroup"/> over the fluid particles.</summary>
         public int Groups { get; }
 
+        /// <summary>
+        /// The indirect arguments over the last sort's live particles (<see cref="GridHash.LiveArguments"/>), or null
+        /// where the device has no indirect dispatch (every pass then covers <see cref="Groups"/>).
+        /// </summary>
+        public IGpuBuffer LiveArguments => Gpu.Capabilities.SupportsIndirectDispatch ? Grid.LiveArguments : null;
+
+        /// <summary>
+        /// Dispatches a per-particle <paramref name="kernel"/> that works in place over the live particles of this
+        /// step's sort only (slots [0, live); the rest are dead), or over every slot without indirect dispatch. A
+        /// pass that writes the other state buffer must cover every slot instead: its dead slots would keep older
+        /// records otherwise.
+        /// </summary>
+        public void DispatchLive(IComputeProgram program, int kernel)
+        {
+            IGpuBuffer live = LiveArguments;
+            if (live != null)
+                program.DispatchIndirect(kernel, live, 0);
+            else
+                program.Dispatch(kernel, Groups, 1, 1);
+        }
+
         /// <summary>The particle state: in cell order after the hash, the step's result when a scheme returns.</summary>
         public IGpuBuffer Current => current;
 

@@ -47,7 +47,7 @@ namespace Rivulet.Core.Solver
             program.SetBuffer(collectKernel, ids.Neighbours, context.Neighbours.Lists);
             program.SetBuffer(collectKernel, ids.Statistics, context.Statistics);
             program.SetBuffer(collectKernel, populationId, context.Grid.Population);
-            program.Dispatch(collectKernel, context.Groups, 1, 1);
+            context.DispatchLive(program, collectKernel);
         }
 
         /// <summary>Queues a copy of the counters and their clearing behind it, unless the last copy has not arrived yet.</summary>

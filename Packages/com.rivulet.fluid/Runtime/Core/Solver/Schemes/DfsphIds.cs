@@ -7,7 +7,7 @@ namespace Rivulet.Core.Solver
     {
         public readonly int Particles, NextParticles, Neighbours, Boundary, Scalars, ScalarsIn, SortPairs, Arguments, Statistics, Obstacles, ObstacleFields,
             ReactionSources, ReactionSourcesIn, CellTable, SampleForces, ParticleCount, BoundaryCount, TimeStep, Tolerance,
-            WarmStart, Relaxation, MinIterations, RecordedIterations, MinNeighbours, Solve, ErrorGroups, FactorEpsilon, CubicNorm, CubicSlope, SpeedLimit,
+            WarmStart, Relaxation, MinIterations, RecordedIterations, MinNeighbours, Solve, LiveArguments, FactorEpsilon, CubicNorm, CubicSlope, SpeedLimit,
             DampingFactor, ContactDistance, ObstacleCount, SampleCount, DynamicOffset, BodyAcceleration, SurfaceTension, Viscosity,
             BoundaryFriction, ContainerMin, ContainerMax, Population;
 
@@ -39,7 +39,7 @@ namespace Rivulet.Core.Solver
             RecordedIterations = gpu.PropertyToId("_RecordedIterations");
             MinNeighbours = gpu.PropertyToId("_MinNeighbours");
             Solve = gpu.PropertyToId("_Solve");
-            ErrorGroups = gpu.PropertyToId("_ErrorGroups");
+            LiveArguments = gpu.PropertyToId("_LiveArguments");
             FactorEpsilon = gpu.PropertyToId("_FactorEpsilon");
             CubicNorm = gpu.PropertyToId("_CubicNorm");
             CubicSlope = gpu.PropertyToId("_CubicSlope");

@@ -173,7 +173,6 @@ namespace Rivulet.Core.Solver
                 context.Neighbours.ApplyLayout(program);
             // Below this the factor's denominator is an isolated particle's (a millionth of a full neighbourhood's, ~7 (rho0 / h)^2).
             densityProgram.SetFloat(ids.FactorEpsilon, 1e-5f * (values.RestDensity / h) * (values.RestDensity / h));
-            solveProgram.SetInt(ids.ErrorGroups, context.Groups);
             solveProgram.SetFloat(ids.Relaxation, Relaxation);
             // SPlisHSPlasH's rule, 20 neighbours at a support of two spacings, scaled with the support's volume.
             float supportInSpacings = h / values.Spacing;
@@ -237,14 +236,14 @@ namespace Rivulet.Core.Solver
             densityProgram.SetBuffer(reorderKernel, ids.ScalarsIn, scalars);
             densityProgram.SetBuffer(reorderKernel, ids.Scalars, scalarsNext);
             densityProgram.SetBuffer(reorderKernel, ids.Particles, context.Current);
-            densityProgram.Dispatch(reorderKernel, groups, 1, 1);
+            context.DispatchLive(densityProgram, reorderKernel);
             (scalars, scalarsNext) = (scalarsNext, scalars);
 
             densityProgram.SetBuffer(densityKernel, ids.Particles, context.Current);
             densityProgram.SetBuffer(densityKernel, ids.Neighbours, context.Neighbours.Lists);
             densityProgram.SetBuffer(densityKernel, ids.Boundary, context.Boundary);
             densityProgram.SetBuffer(densityKernel, ids.Scalars, scalars);
-            densityProgram.Dispatch(densityKernel, groups, 1, 1);
+            context.DispatchLive(densityProgram, densityKernel);
 
             divergence.Run(context.Current, scalars, dt, parameters.DivergenceTolerance, DivergenceWarmStart, Math.Max(1, parameters.MinIterations - 1));
 
@@ -252,14 +251,14 @@ namespace Rivulet.Core.Solver
             forcesProgram.SetBuffer(forcesKernel, ids.Neighbours, context.Neighbours.Lists);
             forcesProgram.SetBuffer(forcesKernel, ids.Boundary, context.Boundary);
             forcesProgram.SetBuffer(forcesKernel, ids.NextParticles, context.Next);
-            forcesProgram.Dispatch(forcesKernel, groups, 1, 1);
+            forcesProgram.Dispatch(forcesKernel, groups, 1, 1);   // every slot: it writes the other state buffer
             if (implicitViscosity)
                 viscosity.Run(context.Next, dt);
             if (dynamicCount > 0)
             {
                 obstacleProgram.SetBuffer(flowKernel, ids.Particles, context.Current);
                 obstacleProgram.SetBuffer(flowKernel, ids.ReactionSources, reactionSources);
-                obstacleProgram.Dispatch(flowKernel, groups, 1, 1);
+                context.DispatchLive(obstacleProgram, flowKernel);
             }
             context.Swap();
 
@@ -271,7 +270,7 @@ namespace Rivulet.Core.Solver
             advectProgram.SetBuffer(advectKernel, ids.Obstacles, obstacles.Records);
             advectProgram.SetBuffer(advectKernel, ids.ObstacleFields, obstacles.Fields);
             advectProgram.SetBuffer(advectKernel, ids.Statistics, context.Statistics);
-            advectProgram.Dispatch(advectKernel, groups, 1, 1);
+            context.DispatchLive(advectProgram, advectKernel);
             gpu.EndMarker(substepMarker);
         }
 
@@ -280,7 +279,7 @@ namespace Rivulet.Core.Solver
             obstacleProgram.SetBuffer(pressureKernel, ids.Particles, context.Current);
             obstacleProgram.SetBuffer(pressureKernel, ids.Scalars, scalars);
             obstacleProgram.SetBuffer(pressureKernel, ids.ReactionSources, reactionSources);
-            obstacleProgram.Dispatch(pressureKernel, context.Groups, 1, 1);
+            context.DispatchLive(obstacleProgram, pressureKernel);
             obstacleProgram.SetBuffer(gatherKernel, ids.ReactionSourcesIn, reactionSources);
             obstacleProgram.SetBuffer(gatherKernel, ids.Boundary, context.Boundary);
             obstacleProgram.SetBuffer(gatherKernel, ids.CellTable, context.Grid.CellTable);

@@ -84,11 +84,11 @@ namespace Rivulet.Core.Solver
         /// <summary>Records the solve on <paramref name="particles"/> (their velocities are v*; they become v).</summary>
         public void Run(IGpuBuffer particles, float dt)
         {
-            int groups = context.Groups, sweeps = Sweeps(dt);
+            int sweeps = Sweeps(dt);
             LastSweeps = sweeps;
             Program.SetBuffer(beginKernel, ids.Particles, particles);
             Program.SetBuffer(beginKernel, iteratesId, iterates);
-            Program.Dispatch(beginKernel, groups, 1, 1);
+            context.DispatchLive(Program, beginKernel);
             Program.SetBuffer(iterateKernel, ids.Particles, particles);
             Program.SetBuffer(iterateKernel, ids.Neighbours, context.Neighbours.Lists);
             Program.SetBuffer(iterateKernel, ids.Boundary, context.Boundary);
@@ -96,12 +96,12 @@ namespace Rivulet.Core.Solver
             for (int k = 0; k < sweeps; k++)
             {
                 Program.SetInt(readHalfId, k & 1);
-                Program.Dispatch(iterateKernel, groups, 1, 1);
+                context.DispatchLive(Program, iterateKernel);
             }
             Program.SetInt(readHalfId, sweeps & 1);
             Program.SetBuffer(endKernel, ids.Particles, particles);
             Program.SetBuffer(endKernel, iteratesId, iterates);
-            Program.Dispatch(endKernel, groups, 1, 1);
+            context.DispatchLive(Program, endKernel);
         }
     }
 }

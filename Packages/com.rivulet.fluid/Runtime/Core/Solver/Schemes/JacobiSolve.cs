@@ -65,7 +65,6 @@ namespace Rivulet.Core.Solver
         /// <summary>Records the solve: warm start, then <see cref="RecordedIterations"/> iterations, the one that ends it adding its statistics.</summary>
         public void Run(IGpuBuffer particles, IGpuBuffer scalars, float dt, float tolerance, float warmStart, int minimumIterations)
         {
-            int groups = context.Groups;
             program.SetInt(ids.Solve, (int)kind);
             program.SetFloat(ids.TimeStep, dt);
             program.SetFloat(ids.Tolerance, tolerance);
@@ -75,9 +74,10 @@ namespace Rivulet.Core.Solver
             program.SetBuffer(beginKernel, ids.Particles, particles);
             program.SetBuffer(beginKernel, ids.Scalars, scalars);
             program.SetBuffer(beginKernel, ids.Arguments, Arguments);
-            program.Dispatch(beginKernel, groups, 1, 1);
+            program.SetBuffer(beginKernel, ids.LiveArguments, context.Grid.LiveArguments);
+            context.DispatchLive(program, beginKernel);
             Bind(applyKernel, particles, scalars);
-            program.Dispatch(applyKernel, groups, 1, 1);
+            context.DispatchLive(program, applyKernel);
             Bind(errorKernel, particles, scalars);
             program.SetBuffer(nextKernel, ids.Scalars, scalars);
             program.SetBuffer(nextKernel, ids.Arguments, Arguments);

@@ -157,14 +157,14 @@ namespace Rivulet.Core.Solver
             density.SetBuffer(densityKernel, ids.Particles, state);
             density.SetBuffer(densityKernel, ids.Neighbours, context.Neighbours.Lists);
             density.SetBuffer(densityKernel, ids.Boundary, context.Boundary);
-            density.Dispatch(densityKernel, context.Groups, 1, 1);
+            context.DispatchLive(density, densityKernel);
             if (boundaryCount > 0)
                 boundaryDensities.Compute(state, boundaryCount);
             forces.SetBuffer(forcesKernel, ids.Particles, state);
             forces.SetBuffer(forcesKernel, ids.Neighbours, context.Neighbours.Lists);
             forces.SetBuffer(forcesKernel, ids.Boundary, context.Boundary);
             forces.SetBuffer(forcesKernel, ids.Accelerations, accelerations);
-            forces.Dispatch(forcesKernel, context.Groups, 1, 1);
+            context.DispatchLive(forces, forcesKernel);   // accelerations of dead slots are never read: Integrate copies dead records
         }
 
         void Integrate(int kernel)
