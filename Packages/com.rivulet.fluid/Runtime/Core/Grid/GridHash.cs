@@ -70,7 +70,9 @@ namespace Rivulet.Core.Grid
                 CellTable = gpu.CreateBuffer("Rivulet.CellTable", GpuBufferType.Structured, layout.CellCount * SetCount, 8);
                 Population = gpu.CreateBuffer("Rivulet.Population", GpuBufferType.Structured, PopulationSlots, sizeof(uint));
                 Population.SetData(new uint[PopulationSlots], 0, 0, PopulationSlots);
-                LiveArguments = gpu.CreateBuffer("Rivulet.LiveArguments", GpuBufferType.IndirectArguments, 3, sizeof(uint));
+                // A plain buffer where the device has no indirect dispatch (WCSPH then dispatches every slot directly).
+                GpuBufferType argumentsType = gpu.Capabilities.SupportsIndirectDispatch ? GpuBufferType.IndirectArguments : GpuBufferType.Structured;
+                LiveArguments = gpu.CreateBuffer("Rivulet.LiveArguments", argumentsType, 3, sizeof(uint));
                 LiveArguments.SetData(new uint[] { (uint)DispatchSize.GroupsFor(Math.Max(1, maxFluid), DispatchSize.ThreadsPerGroup), 1u, 1u }, 0, 0, 3);
                 int fluidLength = Math.Max(1, maxFluid), boundaryLength = Math.Max(1, maxBoundarySet);
                 if (method == SortMethod.Bitonic)

@@ -236,7 +236,7 @@ namespace Rivulet.Core.Solver
             densityProgram.SetBuffer(reorderKernel, ids.ScalarsIn, scalars);
             densityProgram.SetBuffer(reorderKernel, ids.Scalars, scalarsNext);
             densityProgram.SetBuffer(reorderKernel, ids.Particles, context.Current);
-            context.DispatchLive(densityProgram, reorderKernel);
+            densityProgram.Dispatch(reorderKernel, groups, 1, 1);   // every slot: it writes the other scalars buffer, and a slot emitted into must find no stale guess
             (scalars, scalarsNext) = (scalarsNext, scalars);
 
             densityProgram.SetBuffer(densityKernel, ids.Particles, context.Current);
