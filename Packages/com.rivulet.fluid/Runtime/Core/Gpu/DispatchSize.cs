@@ -24,5 +24,17 @@ namespace Rivulet.Core.Gpu
                     $"{items} items need {groups} groups of {itemsPerGroup}, more than the {MaxGroups} one dispatch can have; reduce the particle count.");
             return groups;
         }
+
+        /// <summary>
+        /// Dispatches <paramref name="kernel"/> indirectly from <paramref name="arguments"/> (its groups, 1, 1 at
+        /// offset 0), or directly over <paramref name="groups"/> groups when there are no arguments.
+        /// </summary>
+        public static void IndirectOr(IComputeProgram program, int kernel, IGpuBuffer arguments, int groups)
+        {
+            if (arguments != null)
+                program.DispatchIndirect(kernel, arguments, 0);
+            else
+                program.Dispatch(kernel, groups, 1, 1);
+        }
     }
 }

@@ -97,10 +97,7 @@ namespace Rivulet.Core.Neighbours
             program.SetBuffer(buildKernel, boundaryId, boundary);
             program.SetBuffer(buildKernel, cellTableId, cellTable);
             program.SetBuffer(buildKernel, neighboursId, Lists);
-            if (liveArguments != null)
-                program.DispatchIndirect(buildKernel, liveArguments, 0);
-            else
-                program.Dispatch(buildKernel, DispatchSize.GroupsFor(particleCount, DispatchSize.ThreadsPerGroup), 1, 1);
+            DispatchSize.IndirectOr(program, buildKernel, liveArguments, DispatchSize.GroupsFor(particleCount, DispatchSize.ThreadsPerGroup));
         }
 
         public void Dispose() => Lists.Dispose();

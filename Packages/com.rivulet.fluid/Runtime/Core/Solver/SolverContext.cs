@@ -44,6 +44,7 @@ namespace Rivulet.Core.Solver
                 BoundarySource = Own(gpu.CreateBuffer("Rivulet.BoundarySource", GpuBufferType.Structured, Math.Max(1, Math.Max(StaticBoundaryCount, MaxObstacleSamples)), BoundaryParticle.Stride));
                 Statistics = Own(gpu.CreateBuffer("Rivulet.Statistics", GpuBufferType.Structured, SolverStatistics.Slots, sizeof(uint)));
                 Grid = Own(new GridHash(gpu, layout, ParticleCount, Math.Max(StaticBoundaryCount, MaxObstacleSamples), scene.SortMethod));
+                LiveArguments = gpu.Capabilities.SupportsIndirectDispatch ? Grid.LiveArguments : null;
                 Neighbours = Own(new NeighbourSearch(gpu, layout, ParticleCount, NeighbourCapacity));
             }
             catch
@@ -92,7 +93,7 @@ namespace Rivulet.Core.Solver
         /// The indirect arguments over the last sort's live particles (<see cref="GridHash.LiveArguments"/>), or null
         /// where the device has no indirect dispatch (every pass then covers <see cref="Groups"/>).
         /// </summary>
-        public IGpuBuffer LiveArguments => Gpu.Capabilities.SupportsIndirectDispatch ? Grid.LiveArguments : null;
+        public IGpuBuffer LiveArguments { get; }
 
         /// <summary>
         /// Dispatches a per-particle <paramref name="kernel"/> that works in place over the live particles of this
@@ -100,14 +101,7 @@ namespace Rivulet.Core.Solver
         /// pass that writes the other state buffer must cover every slot instead: its dead slots would keep older
         /// records otherwise.
         /// </summary>
-        public void DispatchLive(IComputeProgram program, int kernel)
-        {
-            IGpuBuffer live = LiveArguments;
-            if (live != null)
-                program.DispatchIndirect(kernel, live, 0);
-            else
-                program.Dispatch(kernel, Groups, 1, 1);
-        }
+        public void DispatchLive(IComputeProgram program, int kernel) => DispatchSize.IndirectOr(program, kernel, LiveArguments, Groups);
 
         /// <summary>The particle state: in cell order after the hash, the step's result when a scheme returns.</summary>
         public IGpuBuffer Current => current;

@@ -236,7 +236,9 @@ namespace Rivulet.Core.Solver
             densityProgram.SetBuffer(reorderKernel, ids.ScalarsIn, scalars);
             densityProgram.SetBuffer(reorderKernel, ids.Scalars, scalarsNext);
             densityProgram.SetBuffer(reorderKernel, ids.Particles, context.Current);
-            densityProgram.Dispatch(reorderKernel, groups, 1, 1);   // every slot: it writes the other scalars buffer, and a slot emitted into must find no stale guess
+            // Every slot, not the live ones only: it writes the other scalars buffer, whose slots past the live count
+            // would keep a guess from many steps ago for a particle later emitted into them.
+            densityProgram.Dispatch(reorderKernel, groups, 1, 1);
             (scalars, scalarsNext) = (scalarsNext, scalars);
 
             densityProgram.SetBuffer(densityKernel, ids.Particles, context.Current);
